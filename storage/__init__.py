@@ -1,0 +1,1 @@
+"""Storage: SQLAlchemy models, Alembic migrations and data functions (which take a session, never commit)."""
