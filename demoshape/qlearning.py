@@ -8,12 +8,11 @@ Action choice is epsilon-greedy with random tie-breaking among the greedy action
 ``F = gamma * phi(s') - phi(s)`` to the learning target, with ``phi(goal) = 0`` so that the shaped episodic task
 keeps its optimal policy (Ng et al. 1999). Returns are always the task's own rewards, never the shaped ones.
 
-:func:`learn_python` is the same algorithm as a plain Python loop: the reference for tests and the benchmark.
+:func:`learn_python` is the same algorithm, generator included, as a plain Python loop: the bit-exact reference
+for the tests and the baseline of the benchmark.
 """
 
 from __future__ import annotations
-
-import random
 
 import numba
 import numpy as np
@@ -58,8 +57,8 @@ def seed_states(seed: int, runs: int) -> np.ndarray:
     return out
 
 
-@njit(cache=True, nogil=True)
-def _episodes(q, rng, run, nxt, rew, terminal, potential, shaped, start, alpha, gamma, epsilon,
+@njit(cache=True, nogil=True, error_model="numpy")
+def _episodes(q, rng, run, nxt, rew, goal, potential, shaped, start, alpha, gamma, epsilon,
               n_episodes, max_steps, returns, steps):  # pragma: no cover - compiled
     state = rng[run]
     for e in range(n_episodes):
@@ -68,25 +67,27 @@ def _episodes(q, rng, run, nxt, rew, terminal, potential, shaped, start, alpha, 
         n = 0
         while n < max_steps:
             state = _next(state)
-            if _uniform(state) < epsilon:
-                state = _next(state)
-                a = _below(state, 4)
+            draw = state * _MUL
+            u = float(draw >> np.uint64(11)) * _UNIT
+            if u < epsilon:
+                a = np.int64(u / epsilon * 4.0)
             else:
-                best = q[s, 0]
-                for b in range(1, 4):
-                    if q[s, b] > best:
-                        best = q[s, b]
-                ties = 0
-                for b in range(4):
-                    if q[s, b] == best:
-                        ties += 1
-                a = 0
+                q0 = q[s, 0]
+                q1 = q[s, 1]
+                q2 = q[s, 2]
+                q3 = q[s, 3]
+                best = max(max(q0, q1), max(q2, q3))
+                e0 = q0 == best
+                e1 = q1 == best
+                e2 = q2 == best
+                e3 = q3 == best
+                ties = np.int64(e0) + np.int64(e1) + np.int64(e2) + np.int64(e3)
                 if ties == 1:
-                    while q[s, a] != best:
-                        a += 1
+                    a = np.int64(e1) + 2 * np.int64(e2) + 3 * np.int64(e3)
                 else:
-                    state = _next(state)
-                    k = _below(state, ties)
+                    # the low 11 bits are not part of u: an independent pick among the tied actions
+                    k = np.int64(((draw & np.uint64(0x7FF)) * np.uint64(ties)) >> np.uint64(11))
+                    a = 3
                     for b in range(4):
                         if q[s, b] == best:
                             if k == 0:
@@ -97,32 +98,28 @@ def _episodes(q, rng, run, nxt, rew, terminal, potential, shaped, start, alpha, 
             r = rew[s, a]
             total += r
             n += 1
-            if terminal[s2]:
+            if s2 == goal:
                 target = r
                 if shaped:
                     target -= potential[s]
-            else:
-                m = q[s2, 0]
-                for b in range(1, 4):
-                    if q[s2, b] > m:
-                        m = q[s2, b]
-                target = r + gamma * m
-                if shaped:
-                    target += gamma * potential[s2] - potential[s]
+                q[s, a] += alpha * (target - q[s, a])
+                break
+            m = max(max(q[s2, 0], q[s2, 1]), max(q[s2, 2], q[s2, 3]))
+            target = r + gamma * m
+            if shaped:
+                target += gamma * potential[s2] - potential[s]
             q[s, a] += alpha * (target - q[s, a])
             s = s2
-            if terminal[s2]:
-                break
         returns[e] = total
         steps[e] = n
     rng[run] = state
 
 
 @njit(cache=True, parallel=True)
-def _episodes_parallel(q, rng, nxt, rew, terminal, potential, shaped, start, alpha, gamma, epsilon,
+def _episodes_parallel(q, rng, nxt, rew, goal, potential, shaped, start, alpha, gamma, epsilon,
                        n_episodes, max_steps, returns, steps):  # pragma: no cover - compiled
     for run in prange(q.shape[0]):
-        _episodes(q[run], rng, run, nxt, rew, terminal, potential, shaped, start, alpha, gamma, epsilon,
+        _episodes(q[run], rng, run, nxt, rew, goal, potential, shaped, start, alpha, gamma, epsilon,
                   n_episodes, max_steps, returns[run], steps[run])
 
 
@@ -140,12 +137,16 @@ def learn(q: np.ndarray, rng: np.ndarray, nxt: np.ndarray, rew: np.ndarray, term
     steps = np.zeros((runs, n_episodes), dtype=np.int64)
     shaped = potential is not None
     phi = potential if potential is not None else np.zeros(q.shape[1])
+    goals = np.flatnonzero(terminal)
+    if len(goals) != 1:
+        raise ValueError(f"the kernel expects exactly one goal state, got {len(goals)}")
+    goal = int(goals[0])
     if parallel:
-        _episodes_parallel(q, rng, nxt, rew, terminal, phi, shaped, start, alpha, gamma, epsilon, n_episodes,
+        _episodes_parallel(q, rng, nxt, rew, goal, phi, shaped, start, alpha, gamma, epsilon, n_episodes,
                            max_steps, returns, steps)
     else:
         for run in range(runs):
-            _episodes(q[run], rng, run, nxt, rew, terminal, phi, shaped, start, alpha, gamma, epsilon,
+            _episodes(q[run], rng, run, nxt, rew, goal, phi, shaped, start, alpha, gamma, epsilon,
                       n_episodes, max_steps, returns[run], steps[run])
     return returns, steps
 
@@ -176,35 +177,47 @@ def set_threads(n: int | None) -> None:
     numba.set_num_threads(n or numba.config.NUMBA_NUM_THREADS)
 
 
-def learn_python(q: list[list[float]], seed: int, nxt: list[list[int]], rew: list[list[float]],
-                 terminal: list[bool], potential: list[float] | None, start: int, alpha: float, gamma: float,
-                 epsilon: float, n_episodes: int, max_steps: int) -> tuple[list[float], list[int]]:
-    """The same algorithm, straightforwardly in Python (``random`` for the draws): the reference."""
-    rnd = random.Random(seed)
+_M64 = (1 << 64) - 1
+
+
+def learn_python(q: list[list[float]], seed_state: int, nxt: list[list[int]], rew: list[list[float]],
+                 goal: int, potential: list[float] | None, start: int, alpha: float, gamma: float,
+                 epsilon: float, n_episodes: int, max_steps: int) -> tuple[list[float], list[int], int]:
+    """The same algorithm as a plain Python loop, with the same generator: the reference for the kernel.
+
+    Given the kernel's generator state it makes the same draws and the same floating-point operations, so it
+    returns the same returns and leaves the same Q, bit for bit. Returns (returns, steps, generator state).
+    """
+    state = seed_state
     returns: list[float] = []
     steps: list[int] = []
     for _ in range(n_episodes):
         s, total, n = start, 0.0, 0
         while n < max_steps:
+            state ^= state >> 12
+            state ^= (state << 25) & _M64
+            state ^= state >> 27
+            draw = (state * 0x2545F4914F6CDD1D) & _M64
+            u = (draw >> 11) * _UNIT
             row = q[s]
-            if rnd.random() < epsilon:
-                a = rnd.randrange(4)
+            if u < epsilon:
+                a = int(u / epsilon * 4.0)
             else:
                 best = max(row)
-                a = rnd.choice([b for b in range(4) if row[b] == best])
+                tied = [b for b in range(4) if row[b] == best]
+                a = tied[((draw & 0x7FF) * len(tied)) >> 11]
             s2, r = nxt[s][a], rew[s][a]
             total += r
             n += 1
-            if terminal[s2]:
-                target = r - (potential[s] if potential else 0.0)
-            else:
-                target = r + gamma * max(q[s2])
-                if potential:
-                    target += gamma * potential[s2] - potential[s]
+            if s2 == goal:
+                target = r - (potential[s] if potential is not None else 0.0)
+                row[a] += alpha * (target - row[a])
+                break
+            target = r + gamma * max(q[s2])
+            if potential is not None:
+                target += gamma * potential[s2] - potential[s]
             row[a] += alpha * (target - row[a])
             s = s2
-            if terminal[s2]:
-                break
         returns.append(total)
         steps.append(n)
-    return returns, steps
+    return returns, steps, state

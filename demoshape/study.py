@@ -1,0 +1,223 @@
+"""The paper's whole experiment as one study: demonstrations -> analyses -> conditions -> results.
+
+Fig. 6 sweeps the number of demonstrations (``init`` at ``fig6_radius``), Fig. 7 the counting radius (``init``
+with ``fig7_demos`` demonstrations, plus ``rl-value``). ``shaping`` and the controls ``reward-only`` and
+``flat`` use the Fig. 6 radius and the Fig. 7 demonstration count. Every condition is compared with ``none``
+episode by episode. The result is the ``results.json`` document of ``docs/formats.md``.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, dataclass, field, replace
+from typing import Any
+
+import numpy as np
+
+from demoshape import maze as maze_mod
+from demoshape import statistics
+from demoshape.analysis import Analysis, analyze, analyze_rl, successful
+from demoshape.demonstrator import Skill, play
+from demoshape.demos_format import Demonstration, from_game
+from demoshape.experiment import Condition, ConditionResult, LearningSettings, run_condition
+from demoshape.flappy import Physics
+from demoshape.maze import Maze
+from demoshape.transfer import KINDS, ValueScale, maze_values
+
+StudyProgress = Callable[[str, int, int], None]
+"""Called with (what is running, units done, units in all); units are run-episodes."""
+
+
+@dataclass(frozen=True)
+class StudyConfig:
+    maze: str = "fig3"
+    """A shipped layout name or a layout file."""
+    demos: tuple[int, ...] = (5, 20, 100)
+    """Numbers of successful demonstrations compared in Fig. 6."""
+    radii: tuple[float, ...] = (0.0, 2.0, 5.0, 10.0)
+    """Counting radii compared in Fig. 7."""
+    conditions: tuple[str, ...] = KINDS
+    """Condition kinds to run."""
+    fig6_radius: float = 2.0
+    """Counting radius of the Fig. 6 sweep (and of shaping and flat)."""
+    fig7_demos: int = 0
+    """Demonstrations of the Fig. 7 sweep; 0 means the largest of ``demos``."""
+    learning: LearningSettings = field(default_factory=LearningSettings)
+    value_scale: ValueScale = field(default_factory=ValueScale)
+    beacon_seed: int = 0
+    """Places the source task's four random beacons."""
+    demo_seed: int = 0
+    """Seeds the demonstrator's games when no demonstrations are given."""
+    source_rl_ticks: int = 10_000_000
+    """Ticks of Q-learning in the source task for ``rl-value``."""
+
+    def __post_init__(self) -> None:
+        unknown = set(self.conditions) - set(KINDS)
+        if unknown:
+            raise ValueError(f"unknown conditions {sorted(unknown)}; expected some of {list(KINDS)}")
+        if not self.demos or min(self.demos) < 1:
+            raise ValueError("demos must be positive numbers of demonstrations")
+        if not self.radii or min(self.radii) < 0:
+            raise ValueError("radii must be numbers >= 0")
+
+    @property
+    def sweep_demos(self) -> int:
+        return self.fig7_demos or max(self.demos)
+
+    def to_dict(self) -> dict[str, Any]:
+        out = asdict(self)
+        out["fig7_demos"] = self.sweep_demos
+        return out
+
+
+def bot_demonstrations(count: int, seed: int = 0, physics: Physics | None = None,
+                       skill: Skill | None = None, max_ticks: int = 4000) -> list[Demonstration]:
+    """Games by the demonstrator until ``count`` successful episodes exist; every episode of them is returned."""
+    physics = physics or Physics()
+    out: list[Demonstration] = []
+    wins = 0
+    game_no = 0
+    while wins < count:
+        game = play(seed * 1_000_003 + game_no, seed * 7_919 + game_no + 1, skill, physics, max_ticks)
+        episodes = from_game(game, f"bot-{seed}-{game_no}", "demonstrator", "bot")
+        for e in episodes:
+            if wins >= count:
+                break
+            out.append(e)
+            wins += e.success
+        game_no += 1
+    return out
+
+
+@dataclass
+class StudyResult:
+    config: StudyConfig
+    maze: Maze
+    demos: list[Demonstration]
+    analyses: dict[tuple[int, float], Analysis]
+    rl_analysis: Analysis | None
+    conditions: list[ConditionResult]
+    wall_s: float
+
+    def condition(self, name: str) -> ConditionResult:
+        return next(c for c in self.conditions if c.condition.name == name)
+
+
+def plan(config: StudyConfig) -> tuple[list[tuple[int, float]], list[tuple[str, str, int | None, float | None]]]:
+    """The analyses (demos, radius) and conditions (name, kind, demos, radius) a config asks for."""
+    kinds = set(config.conditions)
+    d7, r6 = config.sweep_demos, config.fig6_radius
+    wanted: list[tuple[str, str, int | None, float | None]] = []
+    if "none" in kinds:
+        wanted.append(("none", "none", None, None))
+    if "init" in kinds:
+        pairs = [(d, r6) for d in config.demos] + [(d7, r) for r in config.radii]
+        for d, r in dict.fromkeys(pairs):
+            wanted.append((f"init d={d} r={r:g}", "init", d, r))
+    if "rl-value" in kinds:
+        wanted.append(("rl-value", "rl-value", None, None))
+    for kind in ("shaping", "flat"):
+        if kind in kinds:
+            wanted.append((f"{kind} d={d7} r={r6:g}", kind, d7, r6))
+    if "reward-only" in kinds:
+        wanted.append(("reward-only", "reward-only", None, None))
+    analyses = list(dict.fromkeys((d, r) for _, k, d, r in wanted if d is not None and r is not None))
+    return analyses, wanted
+
+
+def run_study(config: StudyConfig, demos: Sequence[Demonstration] | None = None,
+              progress: StudyProgress | None = None, parallel: bool = True) -> StudyResult:
+    began = time.perf_counter()
+    maze = maze_mod.load(config.maze)
+    analyses_wanted, wanted = plan(config)
+    need = max([d for d, _ in analyses_wanted], default=0)
+    if demos is None:
+        demos = bot_demonstrations(need, seed=config.demo_seed)
+    wins = successful(demos)
+    if len(wins) < need:
+        raise ValueError(f"the study needs {need} successful demonstrations, the file has {len(wins)}")
+    used = list(demos) if need == 0 else list(demos)[: list(demos).index(wins[need - 1]) + 1]
+    analyses = {(d, r): analyze(wins[:d], r, beacon_seed=config.beacon_seed) for d, r in analyses_wanted}
+    rl = None
+    if "rl-value" in config.conditions:
+        physics = wins[0].physics if wins else Physics()
+        rl = analyze_rl(physics, config.beacon_seed, ticks=config.source_rl_ticks, seed=config.learning.seed)
+    total = len(wanted) * config.learning.runs * config.learning.episodes
+    finished = 0
+    results: list[ConditionResult] = []
+    for name, kind, d, r in wanted:
+        model = None
+        if kind == "rl-value" and rl is not None:
+            model = rl.model
+        elif d is not None and r is not None:
+            model = analyses[(d, r)].model
+        values = maze_values(maze, model, config.value_scale) if model is not None else None
+        cond = Condition(name, kind, d, r, values)
+
+        def tick(done: int, _all: int, name: str = name) -> None:
+            if progress:
+                progress(name, finished + done, total)
+
+        results.append(run_condition(maze, cond, config.learning, tick, parallel=parallel))
+        finished += config.learning.runs * config.learning.episodes
+    return StudyResult(config, maze, used, analyses, rl, results, time.perf_counter() - began)
+
+
+def _finite_or_none(values: np.ndarray) -> list[float | None]:
+    return [None if not np.isfinite(v) else float(v) for v in values]
+
+
+def condition_document(c: ConditionResult, baseline: ConditionResult | None) -> dict[str, Any]:
+    curve = statistics.curve(c.returns)
+    totals = c.returns.sum(axis=1)
+    total_curve = statistics.curve(totals[:, None])
+    doc: dict[str, Any] = {
+        "name": c.condition.name, "kind": c.condition.kind, "demos": c.condition.demos,
+        "radius": c.condition.radius, "runs": int(c.returns.shape[0]),
+        "mean_return": curve.mean.tolist(), "std_return": curve.std.tolist(),
+        "ci_low": curve.ci_low.tolist(), "ci_high": curve.ci_high.tolist(),
+        "mean_steps": c.steps.mean(axis=0).tolist(),
+        "total_return": {"mean": float(total_curve.mean[0]), "ci_low": float(total_curve.ci_low[0]),
+                         "ci_high": float(total_curve.ci_high[0])},
+        "settle_episode": statistics.settle_episode(curve.mean),
+        "greedy_return": _finite_or_none(c.greedy),
+        "truncated_episodes": c.truncated,
+        "greedy_policy": c.mean_q.argmax(axis=1).tolist(),
+        "state_value": np.round(c.mean_q.max(axis=1), 4).tolist(),
+        "initial_value": None if c.condition.values is None else np.round(c.condition.values, 4).tolist(),
+        "wall_s": c.wall_s,
+    }
+    if baseline is not None and baseline is not c:
+        doc["vs_none"] = statistics.compare(c.returns, baseline.returns)
+    return doc
+
+
+def results_document(result: StudyResult) -> dict[str, Any]:
+    """``results.json``: everything needed to rerun, and everything measured."""
+    baseline = next((c for c in result.conditions if c.condition.kind == "none"), None)
+    steps = int(sum(int(c.steps.sum()) for c in result.conditions))
+    learn_s = sum(c.wall_s for c in result.conditions)
+    analyses = [{"demos": a.demos, "radius": a.radius, "coefficients": a.model.coefficients.tolist(),
+                 "r2": a.model.r2} for a in result.analyses.values()]
+    if result.rl_analysis is not None:
+        analyses.append({"demos": 0, "radius": None, "source": "rl-value",
+                         "coefficients": result.rl_analysis.model.coefficients.tolist(),
+                         "r2": result.rl_analysis.model.r2})
+    m = result.maze
+    return {
+        "config": result.config.to_dict(),
+        "maze": {"name": m.name, "rows": m.rows, "cols": m.cols, "optimal_return": m.optimal_return(),
+                 "layout": list(m.grid), "start": list(m.start), "goal": list(m.goal),
+                 "beacons": m.agent_space.to_list()},
+        "demonstrations": {"episodes": len(result.demos), "successful": len(successful(result.demos)),
+                           "episode_ids": [d.episode_id for d in result.demos]},
+        "analyses": analyses,
+        "conditions": [condition_document(c, baseline) for c in result.conditions],
+        "timing": {"wall_s": result.wall_s, "learning_s": learn_s, "agent_steps": steps,
+                   "agent_steps_per_s": steps / learn_s if learn_s > 0 else 0.0},
+    }
+
+
+def with_learning(config: StudyConfig, **changes: Any) -> StudyConfig:
+    return replace(config, learning=replace(config.learning, **changes))

@@ -1,0 +1,84 @@
+"""From a fitted L to what Q-learning starts with in the maze: the learning conditions.
+
+``V(s)`` is L evaluated on the maze cell's beacon readings, rescaled so that the open cells span
+``[offset, offset + scale]``: raw counts grow with the number of demonstrations and the radius, so without the
+rescaling "more demonstrations" would only mean "more optimism". A negative L slope stays negative: the cells
+L ranks highest get ``offset + scale``.
+
+Conditions (each gives an initial Q and an optional shaping potential):
+
+=============  =====================================================================================
+``none``       Q = 0: no transfer.
+``init``       Q(s, a) = r(s, a) + gamma V(s') (eq. 13), V from L fitted to visit counts.
+``shaping``    Q = 0 and F = gamma phi(s') - phi(s) (eqs. 2-3) with phi = V.
+``rl-value``   as ``init``, with L fitted to the state values of Q-learning in the source task (Fig. 7).
+``reward-only`` eq. 13 with V = 0: only the immediate rewards are known (a control).
+``flat``       eq. 13 with V constant at V's mean over the open cells: the level without the shape (a control).
+=============  =====================================================================================
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from demoshape.maze import Maze
+from demoshape.value_model import LinearValueModel
+
+KINDS = ("none", "init", "shaping", "rl-value", "reward-only", "flat")
+NEEDS_MODEL = ("init", "shaping", "rl-value", "flat")
+
+
+@dataclass(frozen=True)
+class ValueScale:
+    scale: float = 1.0
+    """Height of V's range over the open cells, in the maze's reward units. One step's reward is enough to
+    order untried actions consistently; a range of 100 or more makes V optimistic and the summed return
+    worse on every shipped layout (see the README's scale figures)."""
+    offset: float = 0.0
+    """V's lowest value over the open cells."""
+
+
+def maze_values(maze: Maze, model: LinearValueModel, value_scale: ValueScale) -> np.ndarray:
+    """V for every maze state (walls and cliffs included, as L reads them), rescaled over the open cells."""
+    raw = model.predict(maze.agent_space.readings(maze.cell_centres()))
+    open_ = maze.open_cells()
+    lo, hi = float(raw[open_].min()), float(raw[open_].max())
+    unit = (raw - lo) / (hi - lo) if hi > lo else np.zeros_like(raw)
+    return value_scale.offset + value_scale.scale * unit
+
+
+def initial_q(nxt: np.ndarray, rew: np.ndarray, terminal: np.ndarray, values: np.ndarray,
+              gamma: float) -> np.ndarray:
+    """Eq. 13 on the deterministic maze: Q(s, a) = r(s, a) + gamma V(s'), with V(goal) = 0 (nothing follows)."""
+    v_next = np.where(terminal[nxt], 0.0, values[nxt])
+    return rew + gamma * v_next
+
+
+@dataclass(frozen=True)
+class Start:
+    """What one condition starts learning with."""
+
+    q: np.ndarray
+    potential: np.ndarray | None
+
+
+def start_for(kind: str, maze: Maze, values: np.ndarray | None, gamma: float) -> Start:
+    """The initial Q (and potential) of a condition; ``values`` is V for the transfer kinds."""
+    nxt, rew, terminal = maze.tables()
+    if kind == "none":
+        return Start(np.zeros_like(rew), None)
+    if kind == "reward-only":
+        return Start(initial_q(nxt, rew, terminal, np.zeros(maze.n_states), gamma), None)
+    if kind not in KINDS:
+        raise ValueError(f"unknown condition {kind!r}; expected one of {list(KINDS)}")
+    if values is None:
+        raise ValueError(f"condition {kind!r} needs transferred values")
+    if kind == "shaping":
+        phi = np.where(terminal, 0.0, values)
+        return Start(np.zeros_like(rew), phi)
+    if kind == "flat":
+        level = float(values[maze.open_cells()].mean())
+        return Start(initial_q(nxt, rew, terminal, np.full(maze.n_states, level), gamma), None)
+    return Start(initial_q(nxt, rew, terminal, values, gamma), None)
