@@ -36,7 +36,8 @@ def maze_policy(results: dict[str, Any], condition: str, max_arrows: int = 4000)
     policy = np.asarray(cond["greedy_policy"]).reshape(rows, cols)
     rr, cc = np.nonzero(kinds == 0)
     if len(rr) <= max_arrows:
-        fig.add_trace(go.Scatter(x=cc, y=rr, mode="text", text=[ACTION_ARROWS[policy[r, c]] for r, c in zip(rr, cc, strict=True)],
+        arrows = [ACTION_ARROWS[policy[r, c]] for r, c in zip(rr, cc, strict=True)]
+        fig.add_trace(go.Scatter(x=cc, y=rr, mode="text", text=arrows,
                                  textfont={"size": 9, "color": "#555"}, hoverinfo="skip", name="greedy action"))
     beacons = np.asarray(maze["beacons"])
     fig.add_trace(go.Scatter(x=beacons[:, 1], y=beacons[:, 0], mode="markers+text", name="beacons",

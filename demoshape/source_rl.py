@@ -87,7 +87,7 @@ def state_values(physics: Physics, ticks: int = 3_000_000, seed: int = 0, alpha:
     domain = counting_domain(physics)
     half = -domain.y_min
     v_min = -math.ceil(math.sqrt(2 * abs(physics.gravity) * physics.height)) - 1.0
-    n_v = int(round((physics.flap_velocity - v_min) / V_STEP)) + 1
+    n_v = round((physics.flap_velocity - v_min) / V_STEP) + 1
     nx, ny = domain.shape
     q = np.zeros((nx, ny, n_v, 2))
     visits = np.zeros((nx, ny, n_v), dtype=np.int64)

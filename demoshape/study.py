@@ -155,9 +155,9 @@ def run_study(config: StudyConfig, demos: Sequence[Demonstration] | None = None,
         values = maze_values(maze, model, config.value_scale) if model is not None else None
         cond = Condition(name, kind, d, r, values)
 
-        def tick(done: int, _all: int, name: str = name) -> None:
+        def tick(done: int, _all: int, name: str = name, base: int = finished) -> None:
             if progress:
-                progress(name, finished + done, total)
+                progress(name, base + done, total)
 
         results.append(run_condition(maze, cond, config.learning, tick, parallel=parallel))
         finished += config.learning.runs * config.learning.episodes
