@@ -53,7 +53,7 @@ def build(results: dict[str, Any], demos: Sequence[dict[str, Any]], analyses: Se
         figures.learning_curves(results, fig6, "Fig. 6 - number of demonstrations"),
         figures.learning_curves(results, fig7, "Fig. 7 - counting radius"),
         figures.learning_curves(results, controls, "Controls - where the gain comes from"),
-        figures.learning_curves(results, [n for n in fig6 + controls if n in names], "Steps per episode",
+        figures.learning_curves(results, list(dict.fromkeys(fig6 + controls)), "Steps per episode",
                                 what="steps"),
         figures.maze_policy(results, transfer),
         figures.maze_policy(results, "none") if "none" in names else None,
