@@ -71,14 +71,48 @@ class ConditionResult:
     """Episodes cut at ``max_steps`` (their returns are partial)."""
 
 
-def run_condition(maze: Maze, condition: Condition, settings: LearningSettings,
-                  progress: Progress | None = None, parallel: bool = True) -> ConditionResult:
+@dataclass(frozen=True)
+class RunBlock:
+    """Runs ``first .. first + count - 1`` of one condition: an independent unit of work for any executor.
+
+    Run ``i`` gives the same numbers whichever block computes it, so a condition can be split over processes
+    or machines (Dask) and merged back with :func:`merge` into exactly what one call would give.
+    """
+
+    maze: Maze
+    condition: Condition
+    settings: LearningSettings
+    first: int
+    count: int
+
+
+@dataclass
+class BlockResult:
+    first: int
+    returns: np.ndarray
+    steps: np.ndarray
+    greedy: np.ndarray
+    q_sum: np.ndarray
+    """Q summed over the block's runs (summed, so that blocks merge into the mean)."""
+    wall_s: float
+
+
+def blocks(maze: Maze, condition: Condition, settings: LearningSettings, runs_per_block: int) -> list[RunBlock]:
+    """The condition's runs cut into blocks of at most ``runs_per_block``."""
+    size = max(1, runs_per_block)
+    return [RunBlock(maze, condition, settings, first, min(size, settings.runs - first))
+            for first in range(0, settings.runs, size)]
+
+
+def run_block(block: RunBlock, progress: Progress | None = None, parallel: bool = True) -> BlockResult:
+    """Learn the block's runs, episode block by episode block; ``progress`` counts run-episodes of the block."""
+    maze, settings = block.maze, block.settings
     nxt, rew, terminal = maze.tables()
-    start = start_for(condition.kind, maze, condition.values, settings.gamma)
-    q = np.repeat(start.q[None, :, :], settings.runs, axis=0)
-    rng = qlearning.seed_states(settings.seed, settings.runs)
-    returns = np.zeros((settings.runs, settings.episodes))
-    steps = np.zeros((settings.runs, settings.episodes), dtype=np.int64)
+    start = start_for(block.condition.kind, maze, block.condition.values, settings.gamma)
+    q = np.repeat(start.q[None, :, :], block.count, axis=0)
+    rng = qlearning.seed_states(settings.seed, block.first + block.count)[block.first:].copy()
+    returns = np.zeros((block.count, settings.episodes))
+    steps = np.zeros((block.count, settings.episodes), dtype=np.int64)
     began = time.perf_counter()
     done = 0
     while done < settings.episodes:
@@ -90,8 +124,27 @@ def run_condition(maze: Maze, condition: Condition, settings: LearningSettings,
         steps[:, done:done + n] = s
         done += n
         if progress:
-            progress(done * settings.runs, settings.episodes * settings.runs)
+            progress(done * block.count, settings.episodes * block.count)
     greedy = np.array([qlearning.greedy_return(q[i], nxt, rew, terminal, maze.index(maze.start))
-                       for i in range(settings.runs)])
-    return ConditionResult(condition, returns, steps, greedy, q.mean(axis=0), time.perf_counter() - began,
+                       for i in range(block.count)])
+    return BlockResult(block.first, returns, steps, greedy, q.sum(axis=0), time.perf_counter() - began)
+
+
+def merge(condition: Condition, settings: LearningSettings, parts: list[BlockResult]) -> ConditionResult:
+    """Blocks (in any order) back into one condition's result."""
+    parts = sorted(parts, key=lambda b: b.first)
+    covered = [i for b in parts for i in range(b.first, b.first + len(b.greedy))]
+    if covered != list(range(settings.runs)):
+        raise ValueError(f"blocks cover runs {covered}, expected 0..{settings.runs - 1}")
+    steps = np.vstack([b.steps for b in parts])
+    return ConditionResult(condition, np.vstack([b.returns for b in parts]), steps,
+                           np.concatenate([b.greedy for b in parts]),
+                           sum(b.q_sum for b in parts) / settings.runs, sum(b.wall_s for b in parts),
                            int((steps >= settings.max_steps).sum()))
+
+
+def run_condition(maze: Maze, condition: Condition, settings: LearningSettings,
+                  progress: Progress | None = None, parallel: bool = True) -> ConditionResult:
+    """All runs of a condition in this process (the parallel kernel spreads them over the cores)."""
+    block = RunBlock(maze, condition, settings, 0, settings.runs)
+    return merge(condition, settings, [run_block(block, progress, parallel)])

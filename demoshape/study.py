@@ -20,13 +20,36 @@ from demoshape import statistics
 from demoshape.analysis import Analysis, analyze, analyze_rl, successful
 from demoshape.demonstrator import Skill, play
 from demoshape.demos_format import Demonstration, from_game
-from demoshape.experiment import Condition, ConditionResult, LearningSettings, run_condition
+from demoshape.experiment import (
+    BlockResult,
+    Condition,
+    ConditionResult,
+    LearningSettings,
+    Progress,
+    RunBlock,
+    blocks,
+    merge,
+    run_block,
+)
 from demoshape.flappy import Physics
 from demoshape.maze import Maze
 from demoshape.transfer import KINDS, ValueScale, maze_values
 
 StudyProgress = Callable[[str, int, int], None]
 """Called with (what is running, units done, units in all); units are run-episodes."""
+Executor = Callable[[list[RunBlock], Progress], list[BlockResult]]
+"""Computes blocks of runs, reporting run-episodes done over all the blocks given; any order, same numbers."""
+
+
+def local_executor(todo: list[RunBlock], progress: Progress) -> list[BlockResult]:
+    """In this process, one block after another; the kernel spreads each block's runs over the cores."""
+    out: list[BlockResult] = []
+    base = 0
+    total = sum(b.count * b.settings.episodes for b in todo)
+    for b in todo:
+        out.append(run_block(b, lambda done, _all, base=base: progress(base + done, total)))
+        base += b.count * b.settings.episodes
+    return out
 
 
 @dataclass(frozen=True)
@@ -127,7 +150,10 @@ def plan(config: StudyConfig) -> tuple[list[tuple[int, float]], list[tuple[str, 
 
 
 def run_study(config: StudyConfig, demos: Sequence[Demonstration] | None = None,
-              progress: StudyProgress | None = None, parallel: bool = True) -> StudyResult:
+              progress: StudyProgress | None = None, executor: Executor = local_executor,
+              runs_per_block: int | None = None) -> StudyResult:
+    """The whole study. ``executor`` computes the blocks of runs (``runs_per_block``, default all runs of a
+    condition in one block); a progress callback that raises stops the study between episode blocks."""
     began = time.perf_counter()
     maze = maze_mod.load(config.maze)
     analyses_wanted, wanted = plan(config)
@@ -159,7 +185,8 @@ def run_study(config: StudyConfig, demos: Sequence[Demonstration] | None = None,
             if progress:
                 progress(name, base + done, total)
 
-        results.append(run_condition(maze, cond, config.learning, tick, parallel=parallel))
+        todo = blocks(maze, cond, config.learning, runs_per_block or config.learning.runs)
+        results.append(merge(cond, config.learning, executor(todo, tick)))
         finished += config.learning.runs * config.learning.episodes
     return StudyResult(config, maze, used, analyses, rl, results, time.perf_counter() - began)
 

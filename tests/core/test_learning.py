@@ -140,3 +140,19 @@ def test_greedy_return_is_nan_for_a_policy_that_loops() -> None:
     q = np.zeros((m.n_states, 4))
     q[:, 0] = 1.0  # always up: never arrives
     assert np.isnan(qlearning.greedy_return(q, nxt, rew, terminal, m.index(m.start)))
+
+
+def test_blocks_of_runs_merge_into_exactly_one_call() -> None:
+    from demoshape.experiment import blocks, merge, run_block
+
+    m = maze.load("cliff-walk")
+    cond = Condition("init", "init", values=_values(m))
+    settings = LearningSettings(runs=7, episodes=25, seed=5)
+    whole = run_condition(m, cond, settings)
+    parts = [run_block(b, parallel=False) for b in reversed(blocks(m, cond, settings, 3))]
+    split = merge(cond, settings, parts)
+    np.testing.assert_array_equal(whole.returns, split.returns)
+    np.testing.assert_array_equal(whole.greedy, split.greedy)
+    np.testing.assert_allclose(whole.mean_q, split.mean_q, rtol=1e-12)
+    with pytest.raises(ValueError, match="cover runs"):
+        merge(cond, settings, parts[:-1])
