@@ -15,6 +15,28 @@ def _fmt(x: float | None) -> str:
     return "-" if x is None else f"{x:,.0f}"
 
 
+def episode_ranges(episodes: list[int]) -> str:
+    """``[1, 2, 3, 7, 9, 10]`` -> ``"1-3, 7, 9-10"``."""
+    runs: list[list[int]] = []
+    for e in episodes:
+        if runs and e == runs[-1][1] + 1:
+            runs[-1][1] = e
+        else:
+            runs.append([e, e])
+    return ", ".join(str(a) if a == b else f"{a}-{b}" for a, b in runs) or "none"
+
+
+def significance_list(results: dict[str, Any]) -> str:
+    items = []
+    for c in results["conditions"]:
+        vs = c.get("vs_none")
+        if vs is None:
+            continue
+        items.append(f"<li><b>{html.escape(c['name'])}</b>: better in episodes {episode_ranges(vs['better'])}; "
+                     f"worse in {episode_ranges(vs['worse'])}</li>")
+    return f"<ul>{''.join(items)}</ul>"
+
+
 def summary_table(results: dict[str, Any]) -> str:
     """The measured table: returns at chosen episodes, totals, settling, greedy policies, significance."""
     optimal = results["maze"]["optimal_return"]
@@ -83,5 +105,6 @@ def build(results: dict[str, Any], demos: Sequence[dict[str, Any]], analyses: Se
     return (f"<!doctype html><html><head><meta charset='utf-8'><title>demoshape report</title>"
             f"<style>{style}</style></head><body><h1>demoshape: transfer from demonstrations</h1>{intro}"
             f"<h2>Measured</h2>{summary_table(results)}<p>Returns are means over the runs. 'Better/worse "
-            f"than none': episodes where Welch's t-test over the runs gives p &lt; 0.05.</p>"
+            f"than none': episodes where Welch's t-test over the runs gives p &lt; 0.05 (no correction for the many "
+            f"episodes).</p>{significance_list(results)}"
             f"{''.join(parts)}</body></html>")

@@ -107,3 +107,17 @@ def test_reproduce_refuses_too_few_demonstrations(tmp_path: Path, capsys: pytest
     assert cli.main(["reproduce", "--demos-file", str(path), "--demos", "5", "--radii", "1", "--runs", "2",
                      "--episodes", "2", "--maze", "cliff-walk", "--out", str(tmp_path / "o"), "--quiet"]) == 2
     assert "needs 5 successful demonstrations" in capsys.readouterr().err
+
+
+def test_blocks_of_runs_give_the_same_study() -> None:
+    a = results_document(run_study(SMALL))
+    b = results_document(run_study(SMALL, runs_per_block=4))
+    assert [c["mean_return"] for c in a["conditions"]] == [c["mean_return"] for c in b["conditions"]]
+    assert [c["greedy_return"] for c in a["conditions"]] == [c["greedy_return"] for c in b["conditions"]]
+
+
+def test_episode_ranges() -> None:
+    from demoshape.report import episode_ranges
+
+    assert episode_ranges([1, 2, 3, 7, 9, 10]) == "1-3, 7, 9-10"
+    assert episode_ranges([]) == "none"
