@@ -1,0 +1,49 @@
+"""Typed dependencies shared by the routes."""
+
+from __future__ import annotations
+
+import secrets
+from collections.abc import Iterator
+from typing import Annotated
+
+from fastapi import Depends, Request
+from sqlalchemy.orm import Session
+
+from server.errors import ApiError
+from server.play import Hub
+from server.settings import Settings
+
+
+def get_db(request: Request) -> Iterator[Session]:
+    with request.app.state.sessions() as db:
+        yield db
+
+
+def get_hub(request: Request) -> Hub:
+    return request.app.state.hub
+
+
+def get_settings(request: Request) -> Settings:
+    return request.app.state.settings
+
+
+def require_researcher(request: Request) -> None:
+    """Researcher actions need ``Authorization: Bearer <token>`` with the server's researcher token."""
+    header = request.headers.get("authorization")
+    if not header:
+        raise ApiError(
+            401,
+            "missing_token",
+            "this action needs Authorization: Bearer <researcher token>",
+            headers={"WWW-Authenticate": "Bearer"},
+        )
+    scheme, _, token = header.partition(" ")
+    expected: str = request.app.state.researcher_token
+    if scheme.lower() != "bearer" or not secrets.compare_digest(token.strip().encode(), expected.encode()):
+        raise ApiError(403, "invalid_token", "the bearer token is not the researcher token")
+
+
+DbDep = Annotated[Session, Depends(get_db)]
+HubDep = Annotated[Hub, Depends(get_hub)]
+SettingsDep = Annotated[Settings, Depends(get_settings)]
+Researcher = Depends(require_researcher)

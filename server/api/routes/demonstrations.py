@@ -1,0 +1,271 @@
+"""Demonstrations (stored episodes): list, one with its trajectory, export, import, delete; and games."""
+
+from __future__ import annotations
+
+import io
+from collections.abc import Iterator
+from datetime import datetime
+from typing import Annotated, Any, Literal
+
+import numpy as np
+from fastapi import APIRouter, Depends, Query, Request, Response
+from fastapi.concurrency import run_in_threadpool
+from fastapi.responses import StreamingResponse
+from sqlalchemy.orm import Session
+
+from demoshape.demos_format import Demonstration, DemosFormatError, dumps, iter_lines, loads
+from demoshape.flappy import TRAJECTORY_FIELDS
+from server.api.deps import DbDep, Researcher
+from server.errors import ApiError
+from storage import data
+from storage.models import EpisodeRecord, GameRecord
+
+router = APIRouter(tags=["demonstrations"])
+
+MAX_PAGE = 500
+MAX_ID_LENGTH = 64
+
+
+def _filter(
+    player: str | None = None,
+    success: bool | None = None,
+    source: Literal["human", "bot"] | None = None,
+    since: datetime | None = None,
+    until: datetime | None = None,
+    min_length: Annotated[int | None, Query(ge=0)] = None,
+    game_id: str | None = None,
+) -> data.DemoFilter:
+    return data.DemoFilter(
+        player=player,
+        success=success,
+        source=source,
+        since=since,
+        until=until,
+        min_length=min_length,
+        game_id=game_id,
+    )
+
+
+FilterDep = Annotated[data.DemoFilter, Depends(_filter)]
+
+
+def _summary(e: EpisodeRecord, g: GameRecord, player: str) -> dict[str, Any]:
+    return {
+        "episode_id": data.episode_id(g.id, e.index),
+        "game_id": g.id,
+        "episode_index": e.index,
+        "player": player,
+        "source": g.source,
+        "success": e.success,
+        "complete": e.complete,
+        "length": e.length,
+        "start_tick": e.start_tick,
+        "window_middle": e.window_middle,
+        "created_at": e.created_at.isoformat() if e.created_at else None,
+    }
+
+
+def _parse_id(episode_id: str) -> tuple[str, int]:
+    parts = data.split_episode_id(episode_id)
+    if parts is None:
+        raise ApiError(404, "not_found", f"no demonstration {episode_id!r} (ids look like <game_id>:<index>)")
+    return parts
+
+
+@router.get("/demonstrations")
+def list_demonstrations(
+    db: DbDep,
+    f: FilterDep,
+    limit: Annotated[int, Query(ge=1, le=MAX_PAGE)] = 50,
+    offset: Annotated[int, Query(ge=0)] = 0,
+) -> dict[str, Any]:
+    """Stored episodes matching the filters, oldest first, one page at a time."""
+    total = data.count_demonstrations(db, f)
+    rows = data.list_demonstrations(db, f, limit=limit, offset=offset)
+    return {"total": total, "limit": limit, "offset": offset, "items": [_summary(*r) for r in rows]}
+
+
+@router.get("/demonstrations/export.jsonl")
+def export_jsonl(request: Request, f: FilterDep) -> StreamingResponse:
+    """The matching episodes in the demonstrations JSON Lines format (``docs/formats.md``)."""
+    sessions = request.app.state.sessions
+
+    def lines() -> Iterator[bytes]:
+        with sessions() as db:
+            batch: list[Demonstration] = []
+            for d in data.iter_demonstrations(db, f):
+                batch.append(d)
+                if len(batch) >= 200:
+                    yield dumps(batch).encode()
+                    batch = []
+            if batch:
+                yield dumps(batch).encode()
+
+    return StreamingResponse(
+        lines(),
+        media_type="application/x-ndjson",
+        headers={"Content-Disposition": 'attachment; filename="demonstrations.jsonl"'},
+    )
+
+
+@router.get("/demonstrations/export.npz")
+def export_npz(db: DbDep, f: FilterDep) -> Response:
+    """The matching episodes as one NumPy ``.npz``: concatenated per-tick arrays and per-episode columns."""
+    demos = list(data.iter_demonstrations(db, f))
+    offsets = np.zeros(len(demos) + 1, dtype=np.int64)
+    offsets[1:] = np.cumsum([d.length for d in demos])
+    arrays: dict[str, np.ndarray] = {"offsets": offsets}
+    for name in TRAJECTORY_FIELDS:
+        dtype = np.int64 if name in data.INT_FIELDS else np.float64
+        parts = [d.arrays[name] for d in demos]
+        arrays[name] = np.concatenate(parts).astype(dtype) if parts else np.zeros(0, dtype=dtype)
+    arrays["episode_id"] = np.array([d.episode_id for d in demos], dtype=str)
+    arrays["game_id"] = np.array([d.game_id for d in demos], dtype=str)
+    arrays["player"] = np.array([d.player for d in demos], dtype=str)
+    arrays["source"] = np.array([d.source for d in demos], dtype=str)
+    arrays["success"] = np.array([d.success for d in demos], dtype=bool)
+    arrays["complete"] = np.array([d.complete for d in demos], dtype=bool)
+    arrays["episode_index"] = np.array([d.episode_index for d in demos], dtype=np.int64)
+    arrays["seed"] = np.array([d.seed for d in demos], dtype=np.int64)
+    buf = io.BytesIO()
+    np.savez_compressed(buf, **arrays)
+    return Response(
+        buf.getvalue(),
+        media_type="application/octet-stream",
+        headers={"Content-Disposition": 'attachment; filename="demonstrations.npz"'},
+    )
+
+
+@router.post("/demonstrations/import", status_code=201, dependencies=[Researcher])
+async def import_jsonl(request: Request) -> dict[str, Any]:
+    """Demonstrations JSON Lines in the body. The whole file is validated first: a bad line gets a 422 naming
+    the line and field, and nothing of the file is stored."""
+    limit = request.app.state.settings.max_import_bytes
+    size = int(request.headers.get("content-length") or 0)
+    if size > limit:
+        raise ApiError(413, "too_large", f"imports are at most {limit} bytes")
+    body = await request.body()
+    if len(body) > limit:
+        raise ApiError(413, "too_large", f"imports are at most {limit} bytes")
+    return await run_in_threadpool(_import, request.app.state.sessions, body)
+
+
+def _import(sessions: Any, body: bytes) -> dict[str, Any]:
+    try:
+        text = body.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ApiError(
+            422, "invalid_demonstrations", f"the body is not UTF-8 ({exc.reason})", line=None, field=None
+        ) from None
+    try:
+        demos = loads(text)
+    except DemosFormatError as exc:
+        raise ApiError(422, "invalid_demonstrations", str(exc), line=exc.line, field=exc.field) from None
+    if not demos:
+        raise ApiError(
+            422, "invalid_demonstrations", "the file holds no demonstrations", line=None, field=None
+        )
+    _check_consistent(text, demos)
+    db: Session
+    with sessions() as db, db.begin():
+        taken = data.existing_game_ids(db, {d.game_id for d in demos})
+        if taken:
+            raise ApiError(
+                409, "conflict", f"games already stored: {sorted(taken)[:5]}", game_ids=sorted(taken)
+            )
+        n = data.import_demonstrations(db, demos)
+    return {"imported": n, "games": len({d.game_id for d in demos})}
+
+
+def _check_consistent(text: str, demos: list[Demonstration]) -> None:
+    """What one line cannot show: ids too long, duplicate episodes, a game's seed or physics changing."""
+    numbers = [n for n, _ in iter_lines(text)]
+    games: dict[str, Demonstration] = {}
+    seen: set[tuple[str, int]] = set()
+    for line, d in zip(numbers, demos, strict=True):
+        if len(d.game_id) > MAX_ID_LENGTH or not d.game_id:
+            raise ApiError(
+                422,
+                "invalid_demonstrations",
+                f"line {line}, field 'game_id': 1 to {MAX_ID_LENGTH} characters",
+                line=line,
+                field="game_id",
+            )
+        if len(d.player) > 64 or not d.player:
+            raise ApiError(
+                422,
+                "invalid_demonstrations",
+                f"line {line}, field 'player': 1 to 64 characters",
+                line=line,
+                field="player",
+            )
+        key = (d.game_id, d.episode_index)
+        if key in seen:
+            raise ApiError(
+                422,
+                "invalid_demonstrations",
+                f"line {line}, field 'episode_index': episode "
+                f"{d.episode_index} of game {d.game_id!r} appears twice",
+                line=line,
+                field="episode_index",
+            )
+        seen.add(key)
+        first = games.setdefault(d.game_id, d)
+        for field in ("seed", "physics", "source", "player"):
+            if getattr(first, field) != getattr(d, field):
+                raise ApiError(
+                    422,
+                    "invalid_demonstrations",
+                    f"line {line}, field {field!r}: differs from an earlier line of game {d.game_id!r}",
+                    line=line,
+                    field=field,
+                )
+
+
+@router.get("/demonstrations/{episode_id}")
+def get_demonstration(episode_id: str, db: DbDep) -> dict[str, Any]:
+    """One episode with its game's seed and physics and its per-tick trajectory."""
+    game_id, index = _parse_id(episode_id)
+    row = data.get_demonstration(db, game_id, index)
+    if row is None:
+        raise ApiError(404, "not_found", f"no demonstration {episode_id!r}")
+    e, g, player = row
+    out = _summary(e, g, player)
+    out |= {
+        "seed": g.seed,
+        "physics": g.physics,
+        "trajectory": {name: values.tolist() for name, values in data.arrays_of(e).items()},
+    }
+    return out
+
+
+@router.delete("/demonstrations/{episode_id}", dependencies=[Researcher])
+def delete_demonstration(episode_id: str, db: DbDep) -> dict[str, Any]:
+    """Removes one stored episode (researcher only)."""
+    game_id, index = _parse_id(episode_id)
+    with db.begin():
+        if not data.delete_demonstration(db, game_id, index):
+            raise ApiError(404, "not_found", f"no demonstration {episode_id!r}")
+    return {"deleted": episode_id}
+
+
+@router.get("/games/{game_id}")
+def get_game(game_id: str, db: DbDep) -> dict[str, Any]:
+    """A game's seed, physics, input log and how it ended."""
+    g = data.get_game(db, game_id)
+    if g is None:
+        raise ApiError(404, "not_found", f"no game {game_id!r}")
+    return {
+        "game_id": g.id,
+        "session_id": g.session_id,
+        "source": g.source,
+        "seed": g.seed,
+        "physics": g.physics,
+        "flap_ticks": g.flap_ticks,
+        "n_ticks": g.n_ticks,
+        "status": g.status,
+        "end_reason": g.end_reason,
+        "episodes": len(g.episodes),
+        "started_at": g.started_at.isoformat() if g.started_at else None,
+        "ended_at": g.ended_at.isoformat() if g.ended_at else None,
+    }

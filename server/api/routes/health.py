@@ -1,0 +1,42 @@
+"""``GET /api/health`` and ``GET /api/stats``."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from fastapi import APIRouter
+from sqlalchemy import text
+
+from server.api.deps import DbDep, HubDep, SettingsDep
+from server.errors import ApiError
+from storage import data
+
+router = APIRouter(tags=["health"])
+
+
+@router.get("/health")
+def health(db: DbDep, hub: HubDep, settings: SettingsDep) -> dict[str, Any]:
+    """``{"status": "ok"}`` when the database answers; 503 otherwise."""
+    try:
+        db.execute(text("SELECT 1"))
+    except Exception as exc:
+        raise ApiError(
+            503, "database_unavailable", f"the database does not answer: {type(exc).__name__}"
+        ) from None
+    return {
+        "status": "ok",
+        "database": settings.backend(),
+        "tick_rate": settings.tick_rate,
+        "live_games": len(hub.games),
+        "sockets": len(hub.connections),
+        "ticks": hub.ticks,
+        "episodes_finished": hub.episodes_finished,
+        "episodes_stored": hub.writer.stats.items,
+        "writes_pending": hub.writer.pending(),
+    }
+
+
+@router.get("/stats")
+def stats(db: DbDep) -> dict[str, Any]:
+    """Counts of players, sessions, games and episodes, and the success rate of episodes."""
+    return data.stats(db)

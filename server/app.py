@@ -1,0 +1,90 @@
+"""The FastAPI application: API under ``/api``, the play socket at ``/api/play``, ``web/`` at ``/``."""
+
+from __future__ import annotations
+
+import logging
+import os
+import secrets
+import sys
+from collections.abc import AsyncIterator
+from contextlib import asynccontextmanager
+from pathlib import Path
+
+from fastapi import FastAPI
+from fastapi.staticfiles import StaticFiles
+
+from server import errors
+from server.api.routes import demonstrations, health, sessions
+from server.play import Hub
+from server.play import router as play_router
+from server.settings import Settings
+from storage import data
+from storage.db import make_engine, make_sessionmaker, upgrade
+
+log = logging.getLogger("demoshape.app")
+
+WEB_DIR = Path(__file__).resolve().parent.parent / "web"
+TOKEN_FILE = "researcher_token"
+
+
+def researcher_token(settings: Settings) -> str:
+    """The configured token, or the one generated into the data folder on first start (printed once)."""
+    if settings.researcher_token:
+        return settings.researcher_token
+    path = settings.data_dir / TOKEN_FILE
+    if path.exists():
+        return path.read_text().strip()
+    token = secrets.token_urlsafe(32)
+    settings.data_dir.mkdir(parents=True, exist_ok=True)
+    fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
+    with os.fdopen(fd, "w") as f:
+        f.write(token + "\n")
+    print(
+        f"demoshape: generated the researcher token (stored in {path}, shown only now): {token}",
+        file=sys.stderr,
+        flush=True,
+    )
+    return token
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    settings = settings or Settings()
+
+    @asynccontextmanager
+    async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        settings.data_dir.mkdir(parents=True, exist_ok=True)
+        engine = make_engine(settings.resolved_database_url())
+        upgrade(engine)
+        maker = make_sessionmaker(engine)
+        with maker.begin() as db:
+            stale = data.mark_interrupted(db)
+        if stale:
+            log.warning("%d games were left playing by a previous server: marked interrupted", stale)
+        app.state.engine = engine
+        app.state.sessions = maker
+        app.state.researcher_token = researcher_token(settings)
+        app.state.session_limiter = sessions.new_limiter()
+        hub = Hub(settings, maker)
+        app.state.hub = hub
+        hub.start()
+        try:
+            yield
+        finally:
+            await hub.stop()
+            engine.dispose()
+
+    app = FastAPI(
+        title="demoshape recording server",
+        version="0.1.0",
+        lifespan=lifespan,
+        description="Records Flappy Bird demonstrations over WebSockets (docs/protocol.md) and "
+        "serves them over REST.",
+    )
+    app.state.settings = settings
+    errors.install(app)
+    for module in (health, sessions, demonstrations):
+        app.include_router(module.router, prefix="/api")
+    app.include_router(play_router)
+    if WEB_DIR.is_dir():
+        app.mount("/", StaticFiles(directory=WEB_DIR, html=True), name="web")
+    return app

@@ -1,0 +1,46 @@
+"""The server's settings: one object, read from ``DEMOSHAPE_*`` environment variables and ``serve`` flags."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from pydantic import Field
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+
+class Settings(BaseSettings):
+    """Every knob of the recording server. Each field reads ``DEMOSHAPE_<NAME>`` from the environment."""
+
+    model_config = SettingsConfigDict(env_prefix="DEMOSHAPE_", extra="ignore")
+
+    data_dir: Path = Path("./data")
+    """Folder for the embedded SQLite database and the generated researcher token; created on first start."""
+    database_url: str | None = None
+    """SQLAlchemy URL; unset means ``sqlite:///<data_dir>/demoshape.sqlite3``. PostgreSQL:
+    ``postgresql+psycopg://user@host:port/name``."""
+    researcher_token: str | None = None
+    """Bearer token for researcher actions; unset: one is generated into ``<data_dir>/researcher_token``."""
+    tick_rate: float = Field(30.0, gt=0, le=2000)
+    """Ticks per second of every game (the physics counts ticks; this is only the pace)."""
+    max_message_bytes: int = Field(1024, ge=64)
+    """Largest WebSocket frame a client may send; larger ones close the socket with 1009."""
+    max_messages_per_second: float = Field(60.0, gt=0)
+    """Messages a socket may send per second (burst of the same size); more closes it with 4429."""
+    sessions_per_minute: int = Field(30, ge=1)
+    """New sessions one client address may create per minute; more get HTTP 429."""
+    max_game_ticks: int = Field(54_000, ge=1)
+    """A game longer than this is ended by the server (30 minutes at 30 Hz)."""
+    pause_timeout: float = Field(300.0, gt=0)
+    """Seconds a game may stay paused before the server ends it."""
+    max_import_bytes: int = Field(64 * 1024 * 1024, ge=1024)
+    """Largest JSON Lines body ``POST /api/demonstrations/import`` accepts."""
+    writer_batch: int = Field(256, ge=1)
+    """Most database writes grouped into one transaction by the writer thread."""
+
+    def resolved_database_url(self) -> str:
+        if self.database_url:
+            return self.database_url
+        return f"sqlite:///{(self.data_dir / 'demoshape.sqlite3').resolve()}"
+
+    def backend(self) -> str:
+        return self.resolved_database_url().split(":", 1)[0].split("+", 1)[0]

@@ -1,0 +1,176 @@
+"""The tables, as SQLAlchemy 2.0 typed models.
+
+A game stores what is needed to replay it: its seed, its physics parameters and its input log (the ticks
+on which a flap was applied). Episodes store the derived per-tick arrays as little-endian float64/int64
+bytes, so that the stored trajectory is bit-for-bit what the physics produced and can be checked against a
+replay.
+"""
+
+from __future__ import annotations
+
+from datetime import UTC, datetime
+from typing import Any
+
+from sqlalchemy import (
+    JSON,
+    BigInteger,
+    DateTime,
+    Float,
+    ForeignKey,
+    Index,
+    Integer,
+    LargeBinary,
+    MetaData,
+    String,
+    Text,
+    UniqueConstraint,
+)
+from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column, relationship
+
+NAMING_CONVENTION = {
+    "ix": "ix_%(column_0_label)s",
+    "uq": "uq_%(table_name)s_%(column_0_name)s",
+    "ck": "ck_%(table_name)s_%(constraint_name)s",
+    "fk": "fk_%(table_name)s_%(column_0_name)s_%(referred_table_name)s",
+    "pk": "pk_%(table_name)s",
+}
+
+
+def utcnow() -> datetime:
+    return datetime.now(UTC)
+
+
+class Base(DeclarativeBase):
+    metadata = MetaData(naming_convention=NAMING_CONVENTION)
+
+
+class Player(Base):
+    """Someone (or the bot) who played; anonymous, known by the name they typed."""
+
+    __tablename__ = "players"
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    name: Mapped[str] = mapped_column(String(64), index=True)
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+
+
+class PlaySession(Base):
+    """One player's visit; its token (kept only as a SHA-256 hash) opens play sockets for it."""
+
+    __tablename__ = "sessions"
+
+    id: Mapped[str] = mapped_column(String(32), primary_key=True)
+    player_id: Mapped[int] = mapped_column(ForeignKey("players.id", ondelete="CASCADE"), index=True)
+    token_hash: Mapped[str] = mapped_column(String(64), unique=True)
+    source: Mapped[str] = mapped_column(String(8))
+    client_address: Mapped[str | None] = mapped_column(String(64))
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+
+    player: Mapped[Player] = relationship()
+
+
+class GameRecord(Base):
+    """One game: everything needed to replay it, and how it ended."""
+
+    __tablename__ = "games"
+
+    id: Mapped[str] = mapped_column(String(64), primary_key=True)
+    session_id: Mapped[str | None] = mapped_column(ForeignKey("sessions.id", ondelete="SET NULL"), index=True)
+    player_id: Mapped[int] = mapped_column(ForeignKey("players.id", ondelete="CASCADE"), index=True)
+    source: Mapped[str] = mapped_column(String(8), index=True)
+    seed: Mapped[int] = mapped_column(BigInteger)
+    physics: Mapped[dict[str, Any]] = mapped_column(JSON)
+    flap_ticks: Mapped[list[int]] = mapped_column(JSON)
+    """The input log up to ``n_ticks``: every tick on which a flap was applied."""
+    n_ticks: Mapped[int] = mapped_column(Integer, default=0)
+    """Ticks covered by the stored episodes (and by ``flap_ticks``)."""
+    status: Mapped[str] = mapped_column(String(16))
+    """``playing``, ``over`` (hit something), ``ended`` (stopped from outside), ``interrupted`` (server died),
+    ``imported``."""
+    end_reason: Mapped[str | None] = mapped_column(String(32))
+    started_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+    ended_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True))
+
+    player: Mapped[Player] = relationship()
+    episodes: Mapped[list[EpisodeRecord]] = relationship(
+        back_populates="game",
+        cascade="all, delete-orphan",
+        passive_deletes=True,
+        order_by="EpisodeRecord.index",
+    )
+
+
+class EpisodeRecord(Base):
+    """One tube-to-tube stretch of a game, with its per-tick arrays (``TRAJECTORY_FIELDS``)."""
+
+    __tablename__ = "episodes"
+    __table_args__ = (
+        UniqueConstraint("game_id", "index", name="uq_episodes_game_id_index"),
+        Index("ix_episodes_success_length", "success", "length"),
+    )
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    game_id: Mapped[str] = mapped_column(ForeignKey("games.id", ondelete="CASCADE"))
+    index: Mapped[int] = mapped_column(Integer)
+    success: Mapped[bool]
+    complete: Mapped[bool]
+    length: Mapped[int] = mapped_column(Integer)
+    start_tick: Mapped[int] = mapped_column(Integer)
+    window_middle: Mapped[float] = mapped_column(Float)
+    t: Mapped[bytes] = mapped_column(LargeBinary)
+    x: Mapped[bytes] = mapped_column(LargeBinary)
+    y: Mapped[bytes] = mapped_column(LargeBinary)
+    v: Mapped[bytes] = mapped_column(LargeBinary)
+    flap: Mapped[bytes] = mapped_column(LargeBinary)
+    dx: Mapped[bytes] = mapped_column(LargeBinary)
+    dy: Mapped[bytes] = mapped_column(LargeBinary)
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow, index=True)
+
+    game: Mapped[GameRecord] = relationship(back_populates="episodes")
+
+
+class Job(Base):
+    """Work the server runs in the background (analyses, runs); filled by a later issue."""
+
+    __tablename__ = "jobs"
+
+    id: Mapped[str] = mapped_column(String(32), primary_key=True)
+    kind: Mapped[str] = mapped_column(String(32), index=True)
+    status: Mapped[str] = mapped_column(String(16), index=True)
+    """``queued``, ``running``, ``done``, ``failed``, ``cancelled``."""
+    params: Mapped[dict[str, Any]] = mapped_column(JSON)
+    progress: Mapped[float] = mapped_column(Float, default=0.0)
+    result: Mapped[dict[str, Any] | None] = mapped_column(JSON)
+    error: Mapped[str | None] = mapped_column(Text)
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+    started_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True))
+    finished_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True))
+
+
+class Analysis(Base):
+    """An analysis of a set of demonstrations (visit counts, L); filled by a later issue."""
+
+    __tablename__ = "analyses"
+
+    id: Mapped[str] = mapped_column(String(32), primary_key=True)
+    name: Mapped[str] = mapped_column(String(128))
+    params: Mapped[dict[str, Any]] = mapped_column(JSON)
+    result: Mapped[dict[str, Any] | None] = mapped_column(JSON)
+    job_id: Mapped[str | None] = mapped_column(ForeignKey("jobs.id", ondelete="SET NULL"), index=True)
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+
+
+class Run(Base):
+    """A learning run in the maze (shaped or not), possibly using an analysis; filled by a later issue."""
+
+    __tablename__ = "runs"
+
+    id: Mapped[str] = mapped_column(String(32), primary_key=True)
+    kind: Mapped[str] = mapped_column(String(32))
+    analysis_id: Mapped[str | None] = mapped_column(
+        ForeignKey("analyses.id", ondelete="SET NULL"), index=True
+    )
+    params: Mapped[dict[str, Any]] = mapped_column(JSON)
+    result: Mapped[dict[str, Any] | None] = mapped_column(JSON)
+    job_id: Mapped[str | None] = mapped_column(ForeignKey("jobs.id", ondelete="SET NULL"), index=True)
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
