@@ -52,6 +52,7 @@ class GameLog:
 class BotSummary:
     games: list[GameLog] = field(default_factory=list)
     latencies: list[float] = field(default_factory=list)
+    latency_at: list[float] = field(default_factory=list)
     errors: list[str] = field(default_factory=list)
 
     def to_json(self, keep_states: bool = False) -> dict[str, Any]:
@@ -127,8 +128,11 @@ async def _one_bot(
         while (number := plan.take()) is not None:
             await ws.send('{"type":"start"}')
             msg = loads(await ws.recv())
-            while msg.get("type") == "stored":
-                _ack(msg, logs, pending_acks)
+            while msg.get("type") in ("stored", "error", "pong"):  # acks, or a late flap of the last game
+                if msg["type"] == "stored":
+                    _ack(msg, logs, pending_acks)
+                elif msg["error"]["code"] != "no_game":
+                    summary.errors.append(f"{msg['error']['code']}: {msg['error']['message']}")
                 msg = loads(await ws.recv())
             if msg.get("type") != "game":
                 summary.errors.append(f"expected game, got {msg}")
@@ -158,6 +162,7 @@ async def _one_bot(
                         log.states.append((msg["t"], msg["y"], msg["v"]))
                     if msg["f"] and sent_at:
                         summary.latencies.append(now - sent_at)
+                        summary.latency_at.append(now)
                         sent_at = 0.0
                     ep = msg.get("ep")
                     if ep is not None:
@@ -185,7 +190,7 @@ async def _one_bot(
                     break
                 elif kind == "stored":
                     _ack(msg, logs, pending_acks)
-                elif kind == "error":
+                elif kind == "error" and msg["error"]["code"] != "no_game":
                     summary.errors.append(f"{msg['error']['code']}: {msg['error']['message']}")
         end = time.monotonic() + ack_timeout
         while pending_acks and time.monotonic() < end:
@@ -260,7 +265,6 @@ def run_bots_cli(args: argparse.Namespace) -> int:
     elapsed = time.monotonic() - start
     finished = sum(len(g.finished) for g in summary.games)
     stored = sum(len(g.stored) for g in summary.games)
-    successes = 0
     out = {
         "games": len(summary.games),
         "episodes_finished": finished,
@@ -277,5 +281,4 @@ def run_bots_cli(args: argparse.Namespace) -> int:
         )
         for e in summary.errors[:5]:
             print(f"  error: {e}", file=sys.stderr)
-    del successes
     return 0 if not summary.errors and stored == finished else 1

@@ -11,9 +11,11 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import gc
 import hashlib
 import logging
 import secrets
+import sys
 import time
 import uuid
 from collections import deque
@@ -27,7 +29,7 @@ from starlette.websockets import WebSocketState
 
 from demoshape.flappy import Episode, Game, Physics
 from server.settings import Settings
-from server.writer import WriteItem, Writer
+from server.writer import Writer
 from storage import data
 
 log = logging.getLogger("demoshape.play")
@@ -60,13 +62,15 @@ class SessionInfo:
 
 
 class LiveGame:
-    __slots__ = ("conn", "game", "game_id", "paused", "paused_at", "want_flap")
+    __slots__ = ("conn", "episodes", "game", "game_id", "paused", "paused_at", "successes", "want_flap")
 
     def __init__(self, conn: Connection, game: Game, game_id: str) -> None:
         self.conn = conn
         self.game = game
         self.game_id = game_id
         self.want_flap = False
+        self.episodes = 0
+        self.successes = 0
         self.paused = False
         self.paused_at = 0.0
 
@@ -114,6 +118,11 @@ class Hub:
     # --- lifecycle -------------------------------------------------------------------------------
 
     def start(self) -> None:
+        # The writer thread holds the GIL while it builds a batch: hand it back to the ticker within 1 ms.
+        sys.setswitchinterval(0.001)
+        # Move what start-up made (modules, the app) out of the collector's way: full collections stay short.
+        gc.collect()
+        gc.freeze()
         self.writer.start()
         self._task = asyncio.get_running_loop().create_task(self.run(), name="demoshape-ticker")
 
@@ -129,6 +138,14 @@ class Hub:
             with contextlib.suppress(asyncio.CancelledError):
                 await self._task
         await asyncio.to_thread(self.writer.stop)
+
+    def tick_ms(self) -> dict[str, float | None]:
+        """The ticker's own work per tick (ms) over the last 10,000 ticks."""
+        values = sorted(self.tick_seconds)
+        if not values:
+            return {"p50": None, "p99": None, "max": None}
+        pick = lambda q: round(values[min(len(values) - 1, int(q * len(values)))] * 1000, 3)  # noqa: E731
+        return {"p50": pick(0.5), "p99": pick(0.99), "max": round(values[-1] * 1000, 3)}
 
     def remember(self, info: SessionInfo) -> None:
         self._tokens[info.token_hash] = info
@@ -239,20 +256,8 @@ class Hub:
         seed = secrets.randbits(63)
         lg = LiveGame(conn, Game(seed, self.physics), game_id)
         info = conn.session
-        physics = self.physics
-
-        def create(db: Session) -> None:
-            data.create_game(
-                db,
-                game_id=game_id,
-                session_id=info.id,
-                player_id=info.player_id,
-                source=info.source,
-                seed=seed,
-                physics=physics,
-            )
-
-        self.writer.submit(WriteItem(create))
+        self.writer.submit(data.NewGame(game_id=game_id, session_id=info.id, player_id=info.player_id,
+                                        source=info.source, seed=seed, physics=self.physics.to_dict()))
         self.games[game_id] = lg
         conn.game = lg
         return lg
@@ -274,6 +279,11 @@ class Hub:
 
     def _store(self, lg: LiveGame, e: Episode, status: str | None = None, reason: str | None = None) -> None:
         self.episodes_finished += 1
+        lg.episodes += 1
+        lg.successes += e.success
+        # The server keeps no history: the finished episode now belongs to the writer. Dropping it from the
+        # game keeps memory flat and the garbage collector's passes short however long a game lasts.
+        lg.game.episodes.clear()
         game_id = lg.game_id
         flaps = list(lg.game.flap_ticks)
         n_ticks = lg.game.state.t
@@ -289,18 +299,9 @@ class Hub:
             }
         )
 
-        def write(db: Session) -> None:
-            data.store_episode(
-                db,
-                game_id=game_id,
-                episode=e,
-                flap_ticks=flaps,
-                n_ticks=n_ticks,
-                status=status,
-                end_reason=reason,
-            )
-
-        self.writer.submit(WriteItem(write, ack=(lg.conn, ack)))
+        record = data.FinishedEpisode(game_id=game_id, episode=e, flap_ticks=flaps, n_ticks=n_ticks,
+                                      status=status, end_reason=reason)
+        self.writer.submit(record, ack=(lg.conn, ack))
 
     def _over(self, lg: LiveGame, reason: str) -> str:
         self.games.pop(lg.game_id, None)
@@ -313,8 +314,8 @@ class Hub:
                 "game_id": lg.game_id,
                 "reason": reason,
                 "ticks": g.state.t,
-                "episodes": len(g.episodes),
-                "successes": sum(e.success for e in g.episodes),
+                "episodes": lg.episodes,
+                "successes": lg.successes,
             }
         )
 

@@ -2,8 +2,9 @@
 
 The ticker never touches the database. It hands each write (a new game, a finished episode) to
 :meth:`Writer.submit`, which only appends to a queue; the thread groups whatever is waiting into one
-transaction and commits it, so an episode is committed within a few milliseconds of its end. After the commit
-the acknowledgements are handed back to the event loop (``on_stored``), which tells the players.
+transaction of a few executemany statements (:func:`storage.data.write_batch`) and commits it, so an
+episode is committed within milliseconds of its end. After the commit the acknowledgements go back to the
+event loop (``on_stored``), which tells the players.
 """
 
 from __future__ import annotations
@@ -18,55 +19,60 @@ from typing import Any
 
 from sqlalchemy.orm import Session, sessionmaker
 
+from storage import data
+
 log = logging.getLogger("demoshape.writer")
 
-
-@dataclass
-class WriteItem:
-    apply: Callable[[Session], None]
-    """Adds the write to the open transaction (a data function call)."""
-    ack: Any = None
-    """Handed to ``on_stored`` after the commit (None: nothing to tell)."""
+Record = data.NewGame | data.FinishedEpisode
 
 
 @dataclass
 class WriterStats:
     batches: int = 0
-    items: int = 0
+    games: int = 0
+    episodes: int = 0
     failures: int = 0
-    commit_seconds: list[float] = field(default_factory=list)
+    last_commit_ms: float = 0.0
+    max_commit_ms: float = 0.0
+
+
+@dataclass
+class _Item:
+    record: Record
+    ack: Any = None
+
+
+@dataclass
+class _Batch:
+    items: list[_Item] = field(default_factory=list)
 
 
 class Writer:
-    def __init__(
-        self, sessions: sessionmaker[Session], on_stored: Callable[[list[Any]], None], batch: int = 256
-    ) -> None:
+    def __init__(self, sessions: sessionmaker[Session], on_stored: Callable[[list[Any]], None],
+                 batch: int = 256) -> None:
         self._sessions = sessions
         self._on_stored = on_stored
         self._batch = batch
-        self._queue: queue.SimpleQueue[WriteItem | None] = queue.SimpleQueue()
+        self._queue: queue.SimpleQueue[_Item | None] = queue.SimpleQueue()
         self._thread = threading.Thread(target=self._run, name="demoshape-writer", daemon=True)
         self.stats = WriterStats()
-        self._idle = threading.Event()
         self._pending = 0
         self._lock = threading.Lock()
 
     def start(self) -> None:
         self._thread.start()
 
-    def submit(self, item: WriteItem) -> None:
+    def submit(self, record: Record, ack: Any = None) -> None:
+        """Queues a write; ``ack`` is handed to ``on_stored`` once it is committed."""
         with self._lock:
             self._pending += 1
-            self._idle.clear()
-        self._queue.put(item)
+        self._queue.put(_Item(record, ack))
 
     def pending(self) -> int:
         return self._pending
 
-    def wait_idle(self, timeout: float | None = None) -> bool:
-        return self._idle.wait(timeout)
-
-    def stop(self, timeout: float = 30.0) -> None:
+    def stop(self, timeout: float = 60.0) -> None:
+        """Writes everything queued so far, then ends the thread."""
         self._queue.put(None)
         self._thread.join(timeout)
 
@@ -88,13 +94,14 @@ class Writer:
                 items.append(nxt)
             self._write(items)
 
-    def _write(self, items: list[WriteItem]) -> None:
+    def _write(self, items: list[_Item]) -> None:
         start = time.perf_counter()
+        games = [i.record for i in items if isinstance(i.record, data.NewGame)]
+        episodes = [i.record for i in items if isinstance(i.record, data.FinishedEpisode)]
         for attempt in range(5):
             try:
                 with self._sessions.begin() as db:
-                    for item in items:
-                        item.apply(db)
+                    data.write_batch(db, games, episodes)
                 break
             except Exception:  # a locked or lost database: retry, then one by one
                 log.exception("write of %d items failed (attempt %d)", len(items), attempt + 1)
@@ -107,11 +114,13 @@ class Writer:
             self.stats.failures += 1
             self._done(1)
             return
-        elapsed = time.perf_counter() - start
-        self.stats.batches += 1
-        self.stats.items += len(items)
-        if len(self.stats.commit_seconds) < 100_000:
-            self.stats.commit_seconds.append(elapsed)
+        ms = (time.perf_counter() - start) * 1000
+        st = self.stats
+        st.batches += 1
+        st.games += len(games)
+        st.episodes += len(episodes)
+        st.last_commit_ms = ms
+        st.max_commit_ms = max(st.max_commit_ms, ms)
         acks = [item.ack for item in items if item.ack is not None]
         if acks:
             self._on_stored(acks)
@@ -120,5 +129,3 @@ class Writer:
     def _done(self, n: int) -> None:
         with self._lock:
             self._pending -= n
-            if self._pending == 0:
-                self._idle.set()

@@ -8,7 +8,7 @@ from datetime import datetime
 from typing import Any
 
 import numpy as np
-from sqlalchemy import Select, delete, func, select, update
+from sqlalchemy import Select, bindparam, delete, func, insert, select, update
 from sqlalchemy.orm import Session
 
 from demoshape.demos_format import Demonstration
@@ -118,6 +118,67 @@ def episode_record(game_id: str, e: Episode) -> EpisodeRecord:
         window_middle=e.window_middle,
         **{name: pack(name, getattr(e, name)) for name in TRAJECTORY_FIELDS},
     )
+
+
+@dataclass(frozen=True)
+class NewGame:
+    """A game that just started (its row is written before any of its episodes)."""
+
+    game_id: str
+    session_id: str
+    player_id: int
+    source: str
+    seed: int
+    physics: dict[str, Any]
+
+
+@dataclass(frozen=True)
+class FinishedEpisode:
+    """An episode that just ended, with the game's input log up to its end (``status``: the game ended)."""
+
+    game_id: str
+    episode: Episode
+    flap_ticks: list[int]
+    n_ticks: int
+    status: str | None = None
+    end_reason: str | None = None
+
+
+def write_batch(db: Session, games: Sequence[NewGame], episodes: Sequence[FinishedEpisode]) -> None:
+    """What the live server wrote since the last batch, as a few executemany statements."""
+    now = utcnow()
+    if games:
+        db.execute(insert(GameRecord.__table__), [
+            {"id": g.game_id, "session_id": g.session_id, "player_id": g.player_id, "source": g.source,
+             "seed": g.seed, "physics": g.physics, "flap_ticks": [], "n_ticks": 0, "status": "playing",
+             "end_reason": None, "started_at": now, "ended_at": None} for g in games])
+    if not episodes:
+        return
+    rows = []
+    for f in episodes:
+        e = f.episode
+        row: dict[str, Any] = {"game_id": f.game_id, "index": e.index, "success": e.success,
+                               "complete": e.complete, "length": e.length, "start_tick": e.start_tick,
+                               "window_middle": e.window_middle, "created_at": now}
+        for name in TRAJECTORY_FIELDS:
+            row[name] = pack(name, getattr(e, name))
+        rows.append(row)
+    db.execute(insert(EpisodeRecord.__table__), rows)
+    latest: dict[str, FinishedEpisode] = {}
+    for f in episodes:
+        latest[f.game_id] = f
+    table = GameRecord.__table__
+    going = [{"gid": f.game_id, "flaps": f.flap_ticks, "n": f.n_ticks}
+             for f in latest.values() if not f.status]
+    ended = [{"gid": f.game_id, "flaps": f.flap_ticks, "n": f.n_ticks, "st": f.status, "why": f.end_reason,
+              "at": now} for f in latest.values() if f.status]
+    if going:
+        db.execute(update(table).where(table.c.id == bindparam("gid"))
+                   .values(flap_ticks=bindparam("flaps"), n_ticks=bindparam("n")), going)
+    if ended:
+        db.execute(update(table).where(table.c.id == bindparam("gid"))
+                   .values(flap_ticks=bindparam("flaps"), n_ticks=bindparam("n"), status=bindparam("st"),
+                           end_reason=bindparam("why"), ended_at=bindparam("at")), ended)
 
 
 def mark_interrupted(db: Session) -> int:

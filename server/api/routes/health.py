@@ -31,8 +31,9 @@ def health(db: DbDep, hub: HubDep, settings: SettingsDep) -> dict[str, Any]:
         "sockets": len(hub.connections),
         "ticks": hub.ticks,
         "episodes_finished": hub.episodes_finished,
-        "episodes_stored": hub.writer.stats.items,
+        "episodes_stored": hub.writer.stats.episodes,
         "writes_pending": hub.writer.pending(),
+        "tick_ms": hub.tick_ms(),
     }
 
 

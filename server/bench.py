@@ -1,0 +1,228 @@
+"""The server benchmark: K bots for T seconds against a server on loopback.
+
+Reports the tick rate each game achieved (states received per second), the flap-to-state latency (from sending
+``flap`` to receiving the state whose ``f`` is 1) and whether every finished episode is in the database. The
+bots run in one or two worker processes (``python -m server.bench --worker``) so that the load generator is
+not the bottleneck; without ``--server`` a server is started in a subprocess on a free port with a temporary
+SQLite database.
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import contextlib
+import json
+import os
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import uuid
+from pathlib import Path
+from typing import Any
+
+import httpx
+import numpy as np
+
+WORKER_BOTS = 300
+"""Bots per worker process before a second worker is used."""
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def start_server(
+    data_dir: Path, port: int, env: dict[str, str] | None = None, database: str | None = None
+) -> subprocess.Popen[bytes]:
+    """``demoshape serve`` in a subprocess; returns once ``/api/health`` answers."""
+    full_env = {**os.environ, "DEMOSHAPE_DATA_DIR": str(data_dir), **(env or {})}
+    cmd = [sys.executable, "-m", "demoshape.cli", "serve", "--port", str(port)]
+    if database:
+        cmd += ["--database", database]
+    log = open(data_dir / "server.log", "ab")  # noqa: SIM115 - closed with the process
+    proc = subprocess.Popen(cmd, env=full_env, stdout=log, stderr=subprocess.STDOUT)
+    log.close()
+    wait_healthy(f"http://127.0.0.1:{port}", proc)
+    return proc
+
+
+def wait_healthy(url: str, proc: subprocess.Popen[bytes] | None = None, timeout: float = 30.0) -> None:
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if proc is not None and proc.poll() is not None:
+            raise RuntimeError(f"the server exited with {proc.returncode}")
+        with contextlib.suppress(httpx.HTTPError):
+            if httpx.get(f"{url}/api/health", timeout=2).status_code == 200:
+                return
+        time.sleep(0.1)
+    raise RuntimeError(f"no healthy server at {url} after {timeout} s")
+
+
+def _worker(args: argparse.Namespace) -> int:
+    from server.bot import run_bots
+
+    with contextlib.suppress(ImportError):
+        import uvloop
+
+        uvloop.install()
+    summary = asyncio.run(
+        run_bots(
+            args.server,
+            games=None,
+            concurrency=args.bots,
+            player=args.player,
+            seconds=args.seconds,
+            seed=args.seed,
+            ack_timeout=15.0,
+        )
+    )
+    out = summary.to_json()
+    json.dump(
+        {
+            "rates": [g["rate"] for g in out["games"] if g["rate"] is not None and g["ticks"] >= 60],
+            "latencies": out["latencies"],
+            "errors": out["errors"],
+            "games": len(out["games"]),
+            "finished": sum(len(g["finished"]) for g in out["games"]),
+            "stored": sum(len(g["stored"]) for g in out["games"]),
+        },
+        sys.stdout,
+    )
+    return 0
+
+
+def run_server_bench(server_url: str | None, bots: int, seconds: float, as_json: bool) -> int:
+    """K bots for T seconds; exit code 0 when the targets hold (>= 29.5 ticks/s, p99 <= 50 ms, none lost)."""
+    proc = None
+    tmp = None
+    if server_url is None:
+        tmp = tempfile.TemporaryDirectory(prefix="demoshape-bench-")
+        port = free_port()
+        proc = start_server(Path(tmp.name), port, env={"DEMOSHAPE_RESEARCHER_TOKEN": uuid.uuid4().hex})
+        server_url = f"http://127.0.0.1:{port}"
+    try:
+        return _bench(server_url.rstrip("/"), bots, seconds, as_json)
+    finally:
+        if proc is not None:
+            proc.terminate()
+            try:
+                proc.wait(30)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+        if tmp is not None:
+            tmp.cleanup()
+
+
+def _bench(url: str, bots: int, seconds: float, as_json: bool) -> int:
+    player = f"bench-{uuid.uuid4().hex[:8]}"
+    workers = max(1, -(-bots // WORKER_BOTS))
+    shares = [bots // workers + (1 if i < bots % workers else 0) for i in range(workers)]
+    procs = [
+        subprocess.Popen(
+            [
+                sys.executable,
+                "-m",
+                "server.bench",
+                "--worker",
+                "--server",
+                url,
+                "--bots",
+                str(k),
+                "--seconds",
+                str(seconds),
+                "--player",
+                player,
+                "--seed",
+                str(i),
+            ],
+            stdout=subprocess.PIPE,
+        )
+        for i, k in enumerate(shares)
+    ]
+    results = []
+    for p in procs:
+        out, _ = p.communicate(timeout=seconds + 180)
+        results.append(json.loads(out))
+    health = httpx.get(f"{url}/api/health", timeout=30).json()
+    for _ in range(100):  # the writer has committed everything the bots were told about; wait for the rest
+        if health.get("writes_pending", 0) == 0:
+            break
+        time.sleep(0.1)
+        health = httpx.get(f"{url}/api/health", timeout=30).json()
+    in_db = httpx.get(f"{url}/api/demonstrations", params={"player": player, "limit": 1}, timeout=60).json()[
+        "total"
+    ]
+    rates = np.array([r for res in results for r in res["rates"]], dtype=float)
+    lat = np.array([x for res in results for x in res["latencies"]], dtype=float) * 1000
+    finished = sum(res["finished"] for res in results)
+    stored_acks = sum(res["stored"] for res in results)
+    errors = [e for res in results for e in res["errors"]]
+    report: dict[str, Any] = {
+        "bots": bots,
+        "seconds": seconds,
+        "workers": workers,
+        "games": sum(res["games"] for res in results),
+        "ticks_per_second": {
+            "min": _q(rates, 0),
+            "p1": _q(rates, 1),
+            "mean": float(rates.mean()) if rates.size else None,
+        },
+        "latency_ms": {"p50": _q(lat, 50), "p99": _q(lat, 99), "max": _q(lat, 100), "samples": int(lat.size)},
+        "episodes_finished": finished,
+        "episodes_acknowledged": stored_acks,
+        "episodes_in_database": in_db,
+        "errors": errors[:10],
+        "server": health,
+    }
+    ok = (
+        rates.size > 0
+        and report["ticks_per_second"]["min"] >= 29.5
+        and lat.size > 0
+        and report["latency_ms"]["p99"] <= 50
+        and finished == in_db
+        and not errors
+    )
+    report["ok"] = bool(ok)
+    if as_json:
+        print(json.dumps(report))
+    else:
+        t, la = report["ticks_per_second"], report["latency_ms"]
+        print(f"{bots} bots for {seconds:g} s ({report['games']} games, {workers} bot processes)")
+        print(f"  ticks/s per game: min {t['min']:.2f}  p1 {t['p1']:.2f}  mean {t['mean']:.2f}")
+        print(
+            f"  flap-to-state latency: p50 {la['p50']:.1f} ms  p99 {la['p99']:.1f} ms"
+            f"  ({la['samples']} flaps)"
+        )
+        print(f"  episodes: {finished} finished, {stored_acks} acknowledged, {in_db} in the database")
+        for e in errors[:5]:
+            print(f"  error: {e}")
+        print("  OK" if ok else "  NOT MET")
+    return 0 if ok else 1
+
+
+def _q(values: np.ndarray, q: float) -> float | None:
+    return float(np.percentile(values, q)) if values.size else None
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m server.bench")
+    p.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
+    p.add_argument("--server", default=None)
+    p.add_argument("--bots", type=int, default=100)
+    p.add_argument("--seconds", type=float, default=20.0)
+    p.add_argument("--player", default="bench")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--json", action="store_true")
+    args = p.parse_args(argv)
+    if args.worker:
+        return _worker(args)
+    return run_server_bench(args.server, args.bots, args.seconds, args.json)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
