@@ -1,0 +1,1 @@
+"""Helpers shared by the server and storage tests: a throwaway PostgreSQL cluster and a live server."""

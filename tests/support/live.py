@@ -1,0 +1,94 @@
+"""A real ``demoshape serve`` in a subprocess on a free loopback port, and small protocol helpers."""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import signal
+import subprocess
+import uuid
+from pathlib import Path
+from typing import Any
+
+import httpx
+from websockets.asyncio.client import ClientConnection, connect
+
+from server.bench import free_port, start_server, wait_healthy
+
+FAST = {"DEMOSHAPE_TICK_RATE": "300", "DEMOSHAPE_MAX_MESSAGES_PER_SECOND": "1000",
+        "DEMOSHAPE_SESSIONS_PER_MINUTE": "1000"}
+"""Settings that let tests play whole games in seconds."""
+
+
+class LiveServer:
+    def __init__(self, data_dir: Path, database: str | None = None, env: dict[str, str] | None = None) -> None:
+        self.data_dir = data_dir
+        self.database = database
+        self.token = uuid.uuid4().hex
+        self.env = {"DEMOSHAPE_RESEARCHER_TOKEN": self.token, **FAST, **(env or {})}
+        self.port = free_port()
+        self.url = f"http://127.0.0.1:{self.port}"
+        self.ws_url = f"ws://127.0.0.1:{self.port}/api/play"
+        self.proc: subprocess.Popen[bytes] | None = None
+
+    def start(self) -> LiveServer:
+        self.data_dir.mkdir(parents=True, exist_ok=True)
+        self.proc = start_server(self.data_dir, self.port, env=self.env, database=self.database)
+        return self
+
+    def stop(self) -> None:
+        if self.proc is not None and self.proc.poll() is None:
+            self.proc.send_signal(signal.SIGTERM)
+            try:
+                self.proc.wait(30)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait()
+        self.proc = None
+
+    def kill(self) -> None:
+        assert self.proc is not None
+        self.proc.send_signal(signal.SIGKILL)
+        self.proc.wait()
+        self.proc = None
+
+    def wait(self) -> None:
+        wait_healthy(self.url, self.proc)
+
+    def client(self) -> httpx.Client:
+        return httpx.Client(base_url=self.url, timeout=30)
+
+    def researcher(self) -> dict[str, str]:
+        return {"Authorization": f"Bearer {self.token}"}
+
+    def session(self, player: str = "tester", source: str = "human") -> dict[str, Any]:
+        with self.client() as c:
+            r = c.post("/api/sessions", json={"player": player, "source": source})
+            assert r.status_code == 201, r.text
+            return r.json()
+
+    def play_url(self, session: dict[str, Any]) -> str:
+        return f"{self.ws_url}?session={session['session_id']}&token={session['token']}"
+
+
+async def recv_json(ws: ClientConnection, timeout: float = 10.0) -> dict[str, Any]:
+    return json.loads(await asyncio.wait_for(ws.recv(), timeout))
+
+
+async def recv_type(ws: ClientConnection, kind: str, timeout: float = 10.0) -> dict[str, Any]:
+    """The next message of type ``kind`` (skipping states and acknowledgements)."""
+    loop = asyncio.get_running_loop()
+    end = loop.time() + timeout
+    while True:
+        msg = await recv_json(ws, max(0.01, end - loop.time()))
+        if msg["type"] == kind:
+            return msg
+
+
+async def open_game(url: str) -> tuple[ClientConnection, dict[str, Any]]:
+    ws = await connect(url, compression=None)
+    hello = await recv_json(ws)
+    assert hello["type"] == "hello"
+    await ws.send('{"type":"start"}')
+    game = await recv_type(ws, "game")
+    return ws, game
