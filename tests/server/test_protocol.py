@@ -1,4 +1,4 @@
-"""The play protocol against a real server: each bad input gets its documented error while other games tick."""
+"""The play protocol on a real server: each bad input gets its documented error while other games tick."""
 
 from __future__ import annotations
 
@@ -80,7 +80,7 @@ def test_a_game_ticks_stores_episodes_and_replays(server: LiveServer) -> None:
 
 def test_pause_resume_and_end_stores_the_episode_in_flight_as_incomplete(server: LiveServer) -> None:
     async def main() -> None:
-        ws, game = await open_game(server.play_url(server.session("pauser")))
+        ws, _ = await open_game(server.play_url(server.session("pauser")))
         await ws.send('{"type":"flap"}')
         await recv_type(ws, "state")
         await ws.send('{"type":"pause"}')
@@ -167,7 +167,8 @@ def test_flood_closes_with_4429(server: LiveServer) -> None:
     ("?token=nonsense", 4401, "invalid_token"),
     ("OTHER", 4403, "wrong_session"),
 ])
-def test_sockets_without_a_valid_token_are_refused(server: LiveServer, query: str, close: int, code: str) -> None:
+def test_sockets_without_a_valid_token_are_refused(server: LiveServer, query: str, close: int,
+                                                   code: str) -> None:
     async def action(_: ClientConnection) -> None:
         if query == "OTHER":
             mine, theirs = server.session("mine"), server.session("theirs")

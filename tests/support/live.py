@@ -21,7 +21,8 @@ FAST = {"DEMOSHAPE_TICK_RATE": "300", "DEMOSHAPE_MAX_MESSAGES_PER_SECOND": "1000
 
 
 class LiveServer:
-    def __init__(self, data_dir: Path, database: str | None = None, env: dict[str, str] | None = None) -> None:
+    def __init__(self, data_dir: Path, database: str | None = None,
+                 env: dict[str, str] | None = None) -> None:
         self.data_dir = data_dir
         self.database = database
         self.token = uuid.uuid4().hex
