@@ -28,7 +28,8 @@ def filled(server: LiveServer) -> Iterator[LiveServer]:
 def _is_error(body: dict[str, object], code: str) -> None:
     assert set(body) == {"error"}
     err = body["error"]
-    assert isinstance(err, dict) and err["code"] == code and isinstance(err["message"], str) and err["message"]
+    assert isinstance(err, dict) and err["code"] == code
+    assert isinstance(err["message"], str) and err["message"]
 
 
 def test_health_openapi_docs_and_web(server: LiveServer) -> None:
@@ -97,7 +98,8 @@ def test_import_with_a_bad_line_stores_nothing(filled: LiveServer) -> None:
         assert r.status_code == 422 and r.json()["error"]["line"] == 1
         assert c.get("/api/stats").json()["episodes"] == before
         assert c.get("/api/games/game-new").status_code == 404
-        again = c.post("/api/demonstrations/import", content="\n".join(good[:1]).replace("game-new", "game-ann"),
+        clash = good[0].replace("game-new", "game-ann")
+        again = c.post("/api/demonstrations/import", content=clash,
                        headers=filled.researcher())
         assert again.status_code == 409
         _is_error(again.json(), "conflict")
@@ -112,7 +114,8 @@ def test_researcher_actions_need_the_token(filled: LiveServer) -> None:
         assert r.status_code == 403
         _is_error(r.json(), "invalid_token")
         player = filled.session("sneaky")
-        r = c.post("/api/demonstrations/import", content="{}", headers={"Authorization": f"Bearer {player['token']}"})
+        as_player = {"Authorization": f"Bearer {player['token']}"}
+        r = c.post("/api/demonstrations/import", content="{}", headers=as_player)
         assert r.status_code == 403
         r = c.delete("/api/demonstrations/game-bob:0", headers=filled.researcher())
         assert r.status_code == 200 and r.json() == {"deleted": "game-bob:0"}

@@ -69,8 +69,8 @@ def test_sigkill_during_20_live_games_loses_no_finished_episode(tmp_path: Path, 
 
     async def play_then_kill() -> object:
         # 20 bots, each starting a new game when one ends: 20 games are live when the server dies
-        bots = asyncio.ensure_future(run_bots(live.url, games=None, seconds=60, concurrency=20, session=session,
-                                              keep_states=True, skill=0.95, ack_timeout=0.5))
+        bots = asyncio.ensure_future(run_bots(live.url, games=None, seconds=60, concurrency=20,
+                                              session=session, keep_states=True, skill=0.95, ack_timeout=0.5))
         await asyncio.sleep(4.0)
         await asyncio.to_thread(live.kill)
         return await bots
