@@ -28,6 +28,10 @@ import numpy as np
 
 WORKER_BOTS = 300
 """Bots per worker process before a second worker is used."""
+RAMP_SECONDS = 2.0
+"""The bots' connections are spread over this long."""
+WARMUP_SECONDS = 3.0
+"""Latencies count only after this warm-up (the ramp included); a run lasts warm-up + ``seconds``."""
 
 
 def free_port() -> int:
@@ -70,17 +74,15 @@ def _worker(args: argparse.Namespace) -> int:
         import uvloop
 
         uvloop.install()
+    start = time.perf_counter()
     summary = asyncio.run(
-        run_bots(
-            args.server,
-            games=None,
-            concurrency=args.bots,
-            player=args.player,
-            seconds=args.seconds,
-            seed=args.seed,
-            ack_timeout=15.0,
-        )
+        run_bots(args.server, games=None, concurrency=args.bots, player=args.player,
+                 seconds=args.seconds + WARMUP_SECONDS, seed=args.seed, ack_timeout=15.0,
+                 ramp_seconds=RAMP_SECONDS)
     )
+    steady = start + WARMUP_SECONDS
+    pairs = zip(summary.latencies, summary.latency_at, strict=True)
+    summary.latencies = [x for x, at in pairs if at >= steady]
     out = summary.to_json()
     json.dump(
         {

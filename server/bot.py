@@ -114,7 +114,10 @@ async def _one_bot(
     max_ticks: int | None,
     keep_states: bool,
     ack_timeout: float,
+    delay: float = 0.0,
 ) -> None:
+    if delay:
+        await asyncio.sleep(delay)
     loads = orjson.loads
     flap_msg = '{"type":"flap"}'
     async with connect(url, compression=None, max_size=2**20, ping_interval=None, open_timeout=60) as ws:
@@ -223,8 +226,10 @@ async def run_bots(
     keep_states: bool = False,
     ack_timeout: float = 10.0,
     session: dict[str, Any] | None = None,
+    ramp_seconds: float = 0.0,
 ) -> BotSummary:
-    """``concurrency`` bots sharing one session play ``games`` games in all (or for ``seconds``)."""
+    """``concurrency`` bots sharing one session play ``games`` games in all (or for ``seconds``); their
+    connections are spread over ``ramp_seconds``."""
     session = session or await create_session(server, player)
     url = f"{ws_url(server)}?session={session['session_id']}&token={session['token']}"
     deadline = None if seconds is None else time.monotonic() + seconds
@@ -234,7 +239,8 @@ async def run_bots(
     n = concurrency if games is None else max(1, min(concurrency, games))
     results = await asyncio.gather(
         *(
-            _one_bot(url, plan, summary, sk, seed * 7919 + i, max_ticks, keep_states, ack_timeout)
+            _one_bot(url, plan, summary, sk, seed * 7919 + i, max_ticks, keep_states, ack_timeout,
+                     ramp_seconds * i / n)
             for i in range(n)
         ),
         return_exceptions=True,

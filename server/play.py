@@ -78,10 +78,13 @@ class LiveGame:
 class Connection:
     """One open play socket of one session."""
 
-    __slots__ = ("allowance", "closed", "game", "last", "session", "ws")
+    __slots__ = ("_asgi_send", "allowance", "closed", "game", "last", "session", "ws")
 
     def __init__(self, ws: WebSocket, session: SessionInfo, rate: float) -> None:
         self.ws = ws
+        # The ASGI send under Starlette's WebSocket.send: the ticker sends one frame per game per tick, and
+        # skipping the wrapper's state checks (the socket is known to be open here) is measurably cheaper.
+        self._asgi_send = ws._send
         self.session = session
         self.game: LiveGame | None = None
         self.allowance = rate
@@ -92,7 +95,7 @@ class Connection:
         if self.closed:
             return
         try:
-            await self.ws.send_text(text)
+            await self._asgi_send({"type": "websocket.send", "text": text})
         except Exception:  # the peer went away; the reading task cleans up
             self.closed = True
 
