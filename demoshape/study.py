@@ -55,7 +55,9 @@ def local_executor(todo: list[RunBlock], progress: Progress) -> list[BlockResult
 @dataclass(frozen=True)
 class StudyConfig:
     maze: str = "fig3"
-    """A shipped layout name or a layout file."""
+    """A shipped layout name or a layout file (or, with ``layout``, just the maze's name)."""
+    layout: str = ""
+    """An ASCII layout given as text (an uploaded maze); empty: load ``maze``."""
     demos: tuple[int, ...] = (5, 20, 100)
     """Numbers of successful demonstrations compared in Fig. 6."""
     radii: tuple[float, ...] = (0.0, 2.0, 5.0, 10.0)
@@ -92,6 +94,22 @@ class StudyConfig:
         out = asdict(self)
         out["fig7_demos"] = self.sweep_demos
         return out
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> StudyConfig:
+        """The inverse of :meth:`to_dict` (a results document's ``config`` reruns the study)."""
+        d = dict(data)
+        learning = LearningSettings(**d.pop("learning", {}))
+        scale = ValueScale(**d.pop("value_scale", {}))
+        for key in ("demos", "radii", "conditions"):
+            if key in d:
+                d[key] = tuple(d[key])
+        return cls(learning=learning, value_scale=scale, **d)
+
+    @property
+    def units(self) -> int:
+        """Run-episodes the study computes: its progress total."""
+        return len(plan(self)[1]) * self.learning.runs * self.learning.episodes
 
 
 def bot_demonstrations(count: int, seed: int = 0, physics: Physics | None = None,
@@ -151,11 +169,13 @@ def plan(config: StudyConfig) -> tuple[list[tuple[int, float]], list[tuple[str, 
 
 def run_study(config: StudyConfig, demos: Sequence[Demonstration] | None = None,
               progress: StudyProgress | None = None, executor: Executor = local_executor,
-              runs_per_block: int | None = None) -> StudyResult:
+              runs_per_block: int | None = None,
+              on_condition: Callable[[StudyResult], None] | None = None) -> StudyResult:
     """The whole study. ``executor`` computes the blocks of runs (``runs_per_block``, default all runs of a
-    condition in one block); a progress callback that raises stops the study between episode blocks."""
+    condition in one block); a progress callback that raises stops the study between episode blocks;
+    ``on_condition`` sees the partial result after each condition (for live views)."""
     began = time.perf_counter()
-    maze = maze_mod.load(config.maze)
+    maze = maze_mod.parse(config.layout, name=config.maze) if config.layout else maze_mod.load(config.maze)
     analyses_wanted, wanted = plan(config)
     need = max([d for d, _ in analyses_wanted], default=0)
     if demos is None:
@@ -188,6 +208,8 @@ def run_study(config: StudyConfig, demos: Sequence[Demonstration] | None = None,
         todo = blocks(maze, cond, config.learning, runs_per_block or config.learning.runs)
         results.append(merge(cond, config.learning, executor(todo, tick)))
         finished += config.learning.runs * config.learning.episodes
+        if on_condition is not None:
+            on_condition(StudyResult(config, maze, used, analyses, rl, list(results), time.perf_counter() - began))
     return StudyResult(config, maze, used, analyses, rl, results, time.perf_counter() - began)
 
 

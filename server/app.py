@@ -14,7 +14,8 @@ from fastapi import FastAPI
 from fastapi.staticfiles import StaticFiles
 
 from server import errors
-from server.api.routes import demonstrations, health, sessions
+from server.api.routes import demonstrations, health, jobs, sessions
+from server.jobs.embedded import EmbeddedWorker
 from server.play import Hub
 from server.play import router as play_router
 from server.settings import Settings
@@ -67,9 +68,15 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         hub = Hub(settings, maker)
         app.state.hub = hub
         hub.start()
+        worker = EmbeddedWorker(settings) if settings.embedded_worker else None
+        if worker is not None:
+            worker.start()
+        app.state.worker = worker
         try:
             yield
         finally:
+            if worker is not None:
+                worker.stop()
             await hub.stop()
             engine.dispose()
 
@@ -82,7 +89,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     )
     app.state.settings = settings
     errors.install(app)
-    for module in (health, sessions, demonstrations):
+    for module in (health, sessions, demonstrations, jobs):
         app.include_router(module.router, prefix="/api")
     app.include_router(play_router)
     if WEB_DIR.is_dir():

@@ -31,6 +31,11 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.set_defaults(run=_bot)
 
+    p = sub.add_parser("worker", help="run analyses and learning runs queued in the database (beside serve)")
+    p.add_argument("--database", default=None, metavar="URL", help="SQLAlchemy URL (default as for serve)")
+    p.add_argument("--data-dir", default=None)
+    p.set_defaults(run=_worker)
+
     p = sub.add_parser("verify", help="replay every stored game and report any that does not match")
     p.add_argument("--database", default=None, metavar="URL", help="SQLAlchemy URL (default as for serve)")
     p.add_argument("--data-dir", default=None)
@@ -79,3 +84,10 @@ def _verify(args: argparse.Namespace) -> int:
     from server.verify import run_verify
 
     return run_verify(_settings(args), as_json=args.json)
+
+
+def _worker(args: argparse.Namespace) -> int:
+    from server.jobs.worker import worker_main
+
+    worker_main(_settings(args).model_dump())
+    return 0

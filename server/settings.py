@@ -36,6 +36,19 @@ class Settings(BaseSettings):
     """Largest JSON Lines body ``POST /api/demonstrations/import`` accepts."""
     writer_batch: int = Field(256, ge=1)
     """Most database writes grouped into one transaction by the writer thread."""
+    embedded_worker: bool = True
+    """Run analyses and learning runs in a worker process beside the server (off: run ``demoshape worker``)."""
+    dask_scheduler: str | None = None
+    """``tcp://host:8786``: send learning runs to this Dask distributed cluster instead of computing locally."""
+    dask_runs_per_task: int = Field(10, ge=1)
+    """Runs of a condition per Dask task."""
+    job_heartbeat_seconds: float = Field(1.0, gt=0)
+    """How often a worker records its job's progress (and notices a cancel)."""
+    job_stale_seconds: float = Field(10.0, gt=0)
+    """A running job whose worker has not beaten for this long is queued again (its worker died)."""
+    job_threads: int | None = Field(None, ge=1)
+    """Threads of the learning kernel in a worker (default: all cores); the worker runs at lower priority
+    than the game ticker either way."""
 
     def resolved_database_url(self) -> str:
         if self.database_url:

@@ -381,3 +381,28 @@ def stats(db: Session) -> dict[str, Any]:
         "success_rate": successes / episodes if episodes else None,
         "by_source": by_source,
     }
+
+
+def episode_ids_matching(db: Session, f: DemoFilter) -> list[str]:
+    """Ids of the demonstrations a filter selects, in the export's order (oldest first)."""
+    stmt = _filtered(select(EpisodeRecord.game_id, EpisodeRecord.index), f).order_by(
+        EpisodeRecord.created_at, EpisodeRecord.id
+    )
+    return [episode_id(g, i) for g, i in db.execute(stmt)]
+
+
+def demonstrations_by_ids(db: Session, ids: Sequence[str]) -> list[Demonstration]:
+    """The demonstrations with these ids, in the order given; ids no longer stored are left out."""
+    wanted = [p for p in (split_episode_id(i) for i in ids) if p is not None]
+    found: dict[tuple[str, int], Demonstration] = {}
+    for start in range(0, len(wanted), 500):
+        chunk = wanted[start:start + 500]
+        games = {g for g, _ in chunk}
+        stmt = _filtered(select(EpisodeRecord, GameRecord, Player.name), DemoFilter()).where(
+            GameRecord.id.in_(games)
+        )
+        keys = set(chunk)
+        for e, g, name in db.execute(stmt):
+            if (g.id, e.index) in keys:
+                found[(g.id, e.index)] = to_demonstration(e, g, name)
+    return [found[k] for k in wanted if k in found]

@@ -129,44 +129,65 @@ class EpisodeRecord(Base):
     game: Mapped[GameRecord] = relationship(back_populates="episodes")
 
 
+JOB_STATUSES = ("queued", "running", "succeeded", "failed", "cancelled")
+FINISHED_STATUSES = ("succeeded", "failed", "cancelled")
+
+
 class Job(Base):
-    """Work the server runs in the background (analyses, runs); filled by a later issue."""
+    """Work run in the background (an analysis or a learning run), persistent so that it survives restarts.
+
+    ``done`` counts units of work (run-episodes for a run, radii for an analysis) out of ``total``; it never
+    goes down and equals ``total`` exactly when the job has succeeded. ``params`` holds everything the job
+    uses, down to the demonstration ids, so any result can be traced back and rerun.
+    """
 
     __tablename__ = "jobs"
 
     id: Mapped[str] = mapped_column(String(32), primary_key=True)
     kind: Mapped[str] = mapped_column(String(32), index=True)
+    """``analysis`` or ``run``."""
     status: Mapped[str] = mapped_column(String(16), index=True)
-    """``queued``, ``running``, ``done``, ``failed``, ``cancelled``."""
+    """One of :data:`JOB_STATUSES`."""
     params: Mapped[dict[str, Any]] = mapped_column(JSON)
-    progress: Mapped[float] = mapped_column(Float, default=0.0)
+    idempotency_key: Mapped[str | None] = mapped_column(String(128), unique=True)
+    done: Mapped[int] = mapped_column(BigInteger, default=0)
+    total: Mapped[int] = mapped_column(BigInteger, default=0)
+    stage: Mapped[str | None] = mapped_column(String(128))
+    """What is being computed now (a condition's name)."""
+    attempts: Mapped[int] = mapped_column(Integer, default=0)
+    cancel_requested: Mapped[bool] = mapped_column(default=False)
+    worker: Mapped[str | None] = mapped_column(String(64))
     result: Mapped[dict[str, Any] | None] = mapped_column(JSON)
+    """Small summary and links; the documents themselves live in ``analyses`` and ``runs``."""
     error: Mapped[str | None] = mapped_column(Text)
     created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
     started_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True))
+    """When the current attempt began."""
+    heartbeat_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True))
     finished_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True))
 
 
 class Analysis(Base):
-    """An analysis of a set of demonstrations (visit counts, L); filled by a later issue."""
+    """Visit counts and L of a set of demonstrations, for one or more radii (``result``: per radius)."""
 
     __tablename__ = "analyses"
 
     id: Mapped[str] = mapped_column(String(32), primary_key=True)
     name: Mapped[str] = mapped_column(String(128))
     params: Mapped[dict[str, Any]] = mapped_column(JSON)
+    """``filter``, ``radii``, ``beacon_seed`` and the exact ``episode_ids`` used."""
     result: Mapped[dict[str, Any] | None] = mapped_column(JSON)
     job_id: Mapped[str | None] = mapped_column(ForeignKey("jobs.id", ondelete="SET NULL"), index=True)
     created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
 
 
 class Run(Base):
-    """A learning run in the maze (shaped or not), possibly using an analysis; filled by a later issue."""
+    """A learning study in the maze: ``result`` is the ``results.json`` document, partial while it runs."""
 
     __tablename__ = "runs"
 
     id: Mapped[str] = mapped_column(String(32), primary_key=True)
-    kind: Mapped[str] = mapped_column(String(32))
+    name: Mapped[str] = mapped_column(String(128))
     analysis_id: Mapped[str | None] = mapped_column(
         ForeignKey("analyses.id", ondelete="SET NULL"), index=True
     )

@@ -121,3 +121,23 @@ def test_episode_ranges() -> None:
 
     assert episode_ranges([1, 2, 3, 7, 9, 10]) == "1-3, 7, 9-10"
     assert episode_ranges([]) == "none"
+
+
+def test_config_round_trips_through_its_document() -> None:
+    again = StudyConfig.from_dict(json.loads(json.dumps(SMALL.to_dict())))
+    assert again.to_dict() == SMALL.to_dict()
+    assert again.units == 8 * 6 * 30
+
+
+def test_partial_results_arrive_after_each_condition() -> None:
+    seen: list[int] = []
+    run_study(SMALL, on_condition=lambda partial: seen.append(len(partial.conditions)))
+    assert seen == list(range(1, 9))
+
+
+def test_a_layout_given_as_text() -> None:
+    from dataclasses import replace
+
+    config = replace(SMALL, maze="mine", layout="S...\n.CC.\n...G\n", conditions=("none", "reward-only"))
+    doc = results_document(run_study(config))
+    assert doc["maze"]["name"] == "mine" and doc["maze"]["optimal_return"] == -5.0

@@ -16,8 +16,8 @@ from websockets.asyncio.client import ClientConnection, connect
 from server.bench import free_port, start_server, wait_healthy
 
 FAST = {"DEMOSHAPE_TICK_RATE": "300", "DEMOSHAPE_MAX_MESSAGES_PER_SECOND": "1000",
-        "DEMOSHAPE_SESSIONS_PER_MINUTE": "1000"}
-"""Settings that let tests play whole games in seconds."""
+        "DEMOSHAPE_SESSIONS_PER_MINUTE": "1000", "DEMOSHAPE_EMBEDDED_WORKER": "false"}
+"""Settings that let tests play whole games in seconds (and no job worker: the jobs tests turn it on)."""
 
 
 class LiveServer:

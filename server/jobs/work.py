@@ -1,0 +1,54 @@
+"""What each kind of job computes, from its recorded parameters: the only place jobs meet the domain.
+
+An analysis counts visits and fits L for each radius over exactly the demonstrations recorded in its params;
+a run is the domain's study (:func:`demoshape.study.run_study`) over the demonstrations of its analysis (or the
+scripted demonstrator's, as ``demoshape reproduce`` uses without ``--demos-file``), so a run's ``results.json``
+is the same document, number for number, as ``reproduce`` gives for the same demonstrations and seed.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from typing import Any
+
+from demoshape.analysis import analyze
+from demoshape.demos_format import Demonstration
+from demoshape.study import Executor, StudyConfig, StudyResult, local_executor, results_document, run_study
+
+Tick = Callable[[int, str | None], None]
+"""Progress: (units done, stage). May raise to stop the job."""
+
+
+def analysis_units(params: dict[str, Any]) -> int:
+    return len(params["radii"])
+
+
+def compute_analysis(params: dict[str, Any], demos: Sequence[Demonstration], tick: Tick) -> dict[str, Any]:
+    """Per radius: the counts, beacons, coefficients and R^2 (the ``analysis.json`` document of each)."""
+    out: dict[str, Any] = {"radii": {}}
+    for i, radius in enumerate(params["radii"]):
+        tick(i, f"radius {radius:g}")
+        out["radii"][f"{radius:g}"] = analyze(demos, radius, beacon_seed=params.get("beacon_seed", 0)).to_dict()
+    return out
+
+
+def run_units(config: StudyConfig) -> int:
+    return config.units
+
+
+def compute_run(config: StudyConfig, demos: Sequence[Demonstration] | None, tick: Tick,
+                on_partial: Callable[[dict[str, Any]], None], executor: Executor = local_executor,
+                runs_per_block: int | None = None) -> dict[str, Any]:
+    """The study; ``on_partial`` receives the results document after each condition, for live views."""
+
+    def progress(stage: str, done: int, _total: int) -> None:
+        tick(done, stage)
+
+    def partial(result: StudyResult) -> None:
+        doc = results_document(result)
+        doc["partial"] = True
+        on_partial(doc)
+
+    result = run_study(config, demos, progress, executor=executor, runs_per_block=runs_per_block,
+                       on_condition=partial)
+    return results_document(result)

@@ -1,0 +1,178 @@
+"""Data functions for jobs, analyses and runs. Like :mod:`storage.data`, they take a session and never commit.
+
+A job is claimed by a worker with a conditional update (``status = 'queued'`` in the WHERE clause), so two
+workers never run the same job. A running job whose heartbeat has gone stale (its worker died with the server)
+is put back in the queue and runs again from the start; its ``done`` counter is never lowered, so progress never
+goes backwards (the new attempt's progress shows once it passes the old one).
+"""
+
+from __future__ import annotations
+
+import uuid
+from datetime import datetime, timedelta
+from typing import Any
+
+from sqlalchemy import func, select, update
+from sqlalchemy.orm import Session
+
+from storage.models import FINISHED_STATUSES, Analysis, Job, Run, utcnow
+
+
+def new_id() -> str:
+    return uuid.uuid4().hex
+
+
+def create_job(db: Session, *, kind: str, params: dict[str, Any], total: int,
+               idempotency_key: str | None = None, job_id: str | None = None) -> Job:
+    job = Job(id=job_id or new_id(), kind=kind, status="queued", params=params, total=total, done=0,
+              attempts=0, cancel_requested=False, idempotency_key=idempotency_key)
+    db.add(job)
+    db.flush()
+    return job
+
+
+def job_by_key(db: Session, key: str) -> Job | None:
+    return db.scalar(select(Job).where(Job.idempotency_key == key))
+
+
+def get_job(db: Session, job_id: str) -> Job | None:
+    return db.get(Job, job_id)
+
+
+def list_jobs(db: Session, *, status: str | None = None, kind: str | None = None, limit: int = 50,
+              offset: int = 0) -> tuple[int, list[Job]]:
+    stmt = select(Job)
+    count = select(func.count(Job.id))
+    if status is not None:
+        stmt, count = stmt.where(Job.status == status), count.where(Job.status == status)
+    if kind is not None:
+        stmt, count = stmt.where(Job.kind == kind), count.where(Job.kind == kind)
+    rows = db.scalars(stmt.order_by(Job.created_at.desc(), Job.id).limit(limit).offset(offset))
+    return int(db.scalar(count) or 0), list(rows)
+
+
+def requeue_stale(db: Session, stale_before: datetime) -> int:
+    """Running jobs whose worker stopped beating before ``stale_before`` go back to the queue."""
+    result = db.execute(
+        update(Job)
+        .where(Job.status == "running", (Job.heartbeat_at < stale_before) | (Job.heartbeat_at.is_(None)))
+        .values(status="queued", worker=None)
+    )
+    return int(result.rowcount)  # type: ignore[attr-defined]
+
+
+def claim_next(db: Session, worker: str) -> Job | None:
+    """The oldest queued job, now running for ``worker``; None when the queue is empty or another won."""
+    candidate = db.scalar(select(Job.id).where(Job.status == "queued").order_by(Job.created_at, Job.id).limit(1))
+    if candidate is None:
+        return None
+    now = utcnow()
+    result = db.execute(
+        update(Job)
+        .where(Job.id == candidate, Job.status == "queued")
+        .values(status="running", worker=worker, started_at=now, heartbeat_at=now, attempts=Job.attempts + 1)
+    )
+    if result.rowcount != 1:  # type: ignore[attr-defined]
+        return None
+    job = db.get(Job, candidate)
+    if job is not None:
+        db.refresh(job)
+    return job
+
+
+def heartbeat(db: Session, job_id: str, worker: str, done: int, stage: str | None) -> tuple[bool, bool]:
+    """Record progress; returns (still ours, cancel requested). ``done`` only grows and stays below total."""
+    job = db.get(Job, job_id, with_for_update=False)
+    if job is None or job.status != "running" or job.worker != worker:
+        return False, False
+    job.done = max(job.done, min(done, job.total - 1))
+    job.stage = stage
+    job.heartbeat_at = utcnow()
+    return True, job.cancel_requested
+
+
+def finish(db: Session, job_id: str, worker: str, status: str, *, error: str | None = None,
+           result: dict[str, Any] | None = None) -> bool:
+    """End a job this worker runs: ``succeeded`` sets done = total in the same transaction."""
+    if status not in FINISHED_STATUSES:
+        raise ValueError(f"not a final status: {status}")
+    job = db.get(Job, job_id)
+    if job is None or job.status != "running" or job.worker != worker:
+        return False
+    job.status = status
+    job.error = error
+    job.result = result
+    job.finished_at = utcnow()
+    if status == "succeeded":
+        job.done = job.total
+    return True
+
+
+def release(db: Session, job_id: str, worker: str) -> bool:
+    """A worker that stops (shutdown) hands its job back to the queue."""
+    result = db.execute(
+        update(Job).where(Job.id == job_id, Job.status == "running", Job.worker == worker)
+        .values(status="queued", worker=None)
+    )
+    return bool(result.rowcount)  # type: ignore[attr-defined]
+
+
+def request_cancel(db: Session, job_id: str) -> Job | None:
+    """A queued job is cancelled at once; a running one when its worker next looks (within a heartbeat)."""
+    job = db.get(Job, job_id)
+    if job is None:
+        return None
+    if job.status == "queued":
+        job.status = "cancelled"
+        job.finished_at = utcnow()
+    elif job.status == "running":
+        job.cancel_requested = True
+    return job
+
+
+def stale_cutoff(seconds: float) -> datetime:
+    return utcnow() - timedelta(seconds=seconds)
+
+
+# --- analyses and runs ----------------------------------------------------------------------------
+
+
+def create_analysis(db: Session, *, name: str, params: dict[str, Any], job_id: str | None) -> Analysis:
+    row = Analysis(id=new_id(), name=name, params=params, job_id=job_id)
+    db.add(row)
+    db.flush()
+    return row
+
+
+def get_analysis(db: Session, analysis_id: str) -> Analysis | None:
+    return db.get(Analysis, analysis_id)
+
+
+def analysis_of_job(db: Session, job_id: str) -> Analysis | None:
+    return db.scalar(select(Analysis).where(Analysis.job_id == job_id))
+
+
+def list_analyses(db: Session, limit: int = 50, offset: int = 0) -> tuple[int, list[Analysis]]:
+    rows = db.scalars(select(Analysis).order_by(Analysis.created_at.desc()).limit(limit).offset(offset))
+    return int(db.scalar(select(func.count(Analysis.id))) or 0), list(rows)
+
+
+def create_run(db: Session, *, name: str, params: dict[str, Any], analysis_id: str | None,
+               job_id: str | None) -> Run:
+    row = Run(id=new_id(), name=name, params=params, analysis_id=analysis_id, job_id=job_id)
+    db.add(row)
+    db.flush()
+    return row
+
+
+def get_run(db: Session, run_id: str) -> Run | None:
+    return db.get(Run, run_id)
+
+
+def run_of_job(db: Session, job_id: str) -> Run | None:
+    return db.scalar(select(Run).where(Run.job_id == job_id))
+
+
+def list_runs(db: Session, limit: int = 50, offset: int = 0) -> tuple[int, list[Run]]:
+    rows = db.scalars(select(Run).order_by(Run.created_at.desc()).limit(limit).offset(offset))
+    return int(db.scalar(select(func.count(Run.id))) or 0), list(rows)
