@@ -1,0 +1,442 @@
+// Drawing the game on a canvas, in world units scaled to device pixels. Knows nothing of sockets or phases
+// beyond what `draw` is given. World: y is height, 0 the floor, 200 the ceiling; the bird moves +1 x per tick.
+
+export const WORLD_H = 200;
+export const GROUND_H = 28;
+export const VIEW_H = WORLD_H + GROUND_H;
+export const MIN_ASPECT = 0.5;
+export const MAX_ASPECT = 1.25;
+
+const BIRD_SCALE = 1.15; // drawn body half-width ~5 units; the hitbox (radius 2) is shown in the overlay
+
+// The agent space of the source task (paper sec. 3.3, Fig. 2): beacon positions in counting coordinates
+// (dx = distance to the next tube's right edge, dy = height above its window's middle). These are
+// demoshape.analysis.source_agent_space(Physics(), beacon_seed=0): four seeded, the 5th next to the goal.
+export const BEACONS = [
+  [51, -46],
+  [3, -97],
+  [65, 83],
+  [49, 46],
+  [1, 0],
+];
+const BEACON_COLORS = ["#ff5d8f", "#7b61ff", "#00c2ff", "#ff9f1c", "#fff04d"];
+
+function roundRect(ctx, x, y, w, h, r) {
+  ctx.beginPath();
+  ctx.roundRect(x, y, w, h, r);
+}
+
+/** Pre-rendered pieces that do not change from frame to frame; rebuilt when the canvas size changes. */
+class Sprites {
+  constructor(s, widthPx, heightPx, physics) {
+    this.s = s;
+    const tw = physics.tube_width;
+    this.tubeBody = this._tubeBody(Math.ceil(tw * s), Math.ceil(WORLD_H * s));
+    this.capW = tw + 3;
+    this.capH = 7;
+    this.tubeCap = this._tubeCap(Math.ceil(this.capW * s), Math.ceil(this.capH * s));
+    this.sky = this._sky(widthPx, heightPx);
+    this.cloudTile = this._clouds(Math.ceil(260 * s), Math.ceil(90 * s));
+    this.cityTile = this._city(Math.ceil(180 * s), Math.ceil(46 * s));
+    this.groundTile = this._ground(Math.ceil(24 * s), Math.ceil(GROUND_H * s));
+  }
+
+  _canvas(w, h) {
+    const c = document.createElement("canvas");
+    c.width = Math.max(1, w);
+    c.height = Math.max(1, h);
+    return [c, c.getContext("2d")];
+  }
+
+  _tubeGradient(ctx, w) {
+    const g = ctx.createLinearGradient(0, 0, w, 0);
+    g.addColorStop(0, "#3f8f2a");
+    g.addColorStop(0.18, "#9be36a");
+    g.addColorStop(0.42, "#73c94a");
+    g.addColorStop(0.85, "#4b9e31");
+    g.addColorStop(1, "#2f6e1f");
+    return g;
+  }
+
+  _tubeBody(w, h) {
+    const [c, ctx] = this._canvas(w, h);
+    ctx.fillStyle = this._tubeGradient(ctx, w);
+    ctx.fillRect(0, 0, w, h);
+    ctx.fillStyle = "rgba(255,255,255,0.18)";
+    ctx.fillRect(w * 0.22, 0, w * 0.07, h);
+    ctx.strokeStyle = "#1f4a14";
+    ctx.lineWidth = Math.max(1, this.s * 0.6);
+    ctx.beginPath();
+    ctx.moveTo(ctx.lineWidth / 2, 0);
+    ctx.lineTo(ctx.lineWidth / 2, h);
+    ctx.moveTo(w - ctx.lineWidth / 2, 0);
+    ctx.lineTo(w - ctx.lineWidth / 2, h);
+    ctx.stroke();
+    return c;
+  }
+
+  _tubeCap(w, h) {
+    const [c, ctx] = this._canvas(w, h);
+    const lw = Math.max(1, this.s * 0.6);
+    ctx.fillStyle = this._tubeGradient(ctx, w);
+    roundRect(ctx, lw / 2, lw / 2, w - lw, h - lw, this.s * 1.2);
+    ctx.fill();
+    ctx.strokeStyle = "#1f4a14";
+    ctx.lineWidth = lw;
+    ctx.stroke();
+    ctx.fillStyle = "rgba(255,255,255,0.22)";
+    ctx.fillRect(w * 0.2, h * 0.2, w * 0.06, h * 0.6);
+    return c;
+  }
+
+  _sky(w, h) {
+    const [c, ctx] = this._canvas(w, h);
+    const g = ctx.createLinearGradient(0, 0, 0, h);
+    g.addColorStop(0, "#3fa9d8");
+    g.addColorStop(0.55, "#7fd3ea");
+    g.addColorStop(0.85, "#d4f3f1");
+    g.addColorStop(1, "#f4f9e6");
+    ctx.fillStyle = g;
+    ctx.fillRect(0, 0, w, h);
+    // a soft sun
+    const sx = w * 0.78;
+    const sy = h * 0.16;
+    const r = Math.min(w, h) * 0.09;
+    const sun = ctx.createRadialGradient(sx, sy, r * 0.2, sx, sy, r * 2.4);
+    sun.addColorStop(0, "rgba(255,250,210,0.95)");
+    sun.addColorStop(0.35, "rgba(255,240,170,0.45)");
+    sun.addColorStop(1, "rgba(255,240,170,0)");
+    ctx.fillStyle = sun;
+    ctx.fillRect(0, 0, w, h);
+    return c;
+  }
+
+  _clouds(w, h) {
+    const [c, ctx] = this._canvas(w, h);
+    const s = this.s;
+    const puffs = [
+      [20, 30, 11], [34, 24, 14], [50, 31, 10], [28, 36, 9],
+      [120, 55, 9], [133, 48, 12], [147, 56, 8],
+      [200, 22, 10], [214, 16, 13], [229, 23, 9], [207, 28, 8],
+    ];
+    ctx.fillStyle = "rgba(255,255,255,0.85)";
+    for (const [x, y, r] of puffs) {
+      ctx.beginPath();
+      ctx.arc(x * s, y * s, r * s, 0, Math.PI * 2);
+      ctx.fill();
+    }
+    return c;
+  }
+
+  _city(w, h) {
+    const [c, ctx] = this._canvas(w, h);
+    const s = this.s;
+    // far buildings
+    ctx.fillStyle = "#a7dcc9";
+    const blocks = [[0, 20, 14], [14, 30, 10], [24, 16, 16], [40, 26, 12], [52, 34, 9], [61, 22, 15],
+      [76, 28, 11], [87, 18, 17], [104, 32, 10], [114, 24, 14], [128, 36, 9], [137, 20, 16],
+      [153, 28, 12], [165, 22, 15]];
+    for (const [x, top, bw] of blocks) ctx.fillRect(x * s, h - top * s, bw * s + 1, top * s);
+    ctx.fillStyle = "rgba(255,255,255,0.35)";
+    for (const [x, top, bw] of blocks) {
+      for (let yy = top - 4; yy > 3; yy -= 5) {
+        for (let xx = 2; xx < bw - 2; xx += 4) ctx.fillRect((x + xx) * s, h - yy * s, 1.4 * s, 1.8 * s);
+      }
+    }
+    // bushes in front
+    ctx.fillStyle = "#6fcf55";
+    for (let x = 0; x <= 180; x += 12) {
+      ctx.beginPath();
+      ctx.arc(x * s, h - 2 * s, (8 + ((x * 7) % 5)) * s, Math.PI, 0);
+      ctx.fill();
+    }
+    ctx.fillRect(0, h - 3 * s, w, 3 * s);
+    return c;
+  }
+
+  _ground(w, h) {
+    const [c, ctx] = this._canvas(w, h);
+    const s = this.s;
+    ctx.fillStyle = "#ded895";
+    ctx.fillRect(0, 0, w, h);
+    ctx.fillStyle = "#cfc47a";
+    for (let y = 9; y < GROUND_H; y += 6) ctx.fillRect(0, y * s, w, 1.2 * s);
+    // grass band with diagonal stripes
+    ctx.fillStyle = "#73bf2e";
+    ctx.fillRect(0, 0, w, 6 * s);
+    ctx.fillStyle = "#9be15d";
+    for (let x = -12; x < 24; x += 12) {
+      ctx.beginPath();
+      ctx.moveTo((x + 0) * s, 6 * s);
+      ctx.lineTo((x + 6) * s, 6 * s);
+      ctx.lineTo((x + 12) * s, 0);
+      ctx.lineTo((x + 6) * s, 0);
+      ctx.closePath();
+      ctx.fill();
+    }
+    ctx.fillStyle = "#558a22";
+    ctx.fillRect(0, 6 * s, w, 1.2 * s);
+    ctx.fillStyle = "#4f7f1e";
+    ctx.fillRect(0, 0, w, 0.8 * s);
+    return c;
+  }
+}
+
+/** Tiles an image horizontally across [0, width) starting at a (possibly negative) pixel offset. */
+function tile(ctx, img, offsetPx, y, width) {
+  const w = img.width;
+  let x = -(((offsetPx % w) + w) % w);
+  for (; x < width; x += w) ctx.drawImage(img, Math.floor(x), Math.floor(y));
+}
+
+function star(ctx, x, y, r, color) {
+  ctx.beginPath();
+  for (let i = 0; i < 10; i++) {
+    const a = -Math.PI / 2 + (i * Math.PI) / 5;
+    const rr = i % 2 === 0 ? r : r * 0.45;
+    ctx.lineTo(x + rr * Math.cos(a), y + rr * Math.sin(a));
+  }
+  ctx.closePath();
+  ctx.fillStyle = color;
+  ctx.fill();
+  ctx.lineWidth = Math.max(1, r * 0.14);
+  ctx.strokeStyle = "#1d2433";
+  ctx.stroke();
+}
+
+export class Renderer {
+  constructor(canvas) {
+    this.canvas = canvas;
+    this.ctx = canvas.getContext("2d", { alpha: false });
+    this.sprites = null;
+    this.physics = null;
+    this.widthPx = 0;
+    this.heightPx = 0;
+    this.s = 1;
+  }
+
+  /** Sizes the backing store to CSS size x devicePixelRatio; returns true when it changed. */
+  resize(cssW, cssH, dpr, physics) {
+    const w = Math.max(1, Math.round(cssW * dpr));
+    const h = Math.max(1, Math.round(cssH * dpr));
+    if (w === this.widthPx && h === this.heightPx && physics === this.physics) return false;
+    this.canvas.width = w;
+    this.canvas.height = h;
+    this.widthPx = w;
+    this.heightPx = h;
+    this.dpr = dpr;
+    this.physics = physics;
+    this.s = h / VIEW_H;
+    this.sprites = new Sprites(this.s, w, h, physics);
+    return true;
+  }
+
+  /** World-units visible across the canvas, and where the bird sits from the left edge. */
+  layout() {
+    const viewW = this.widthPx / this.s;
+    return { viewW, birdLeft: Math.min(60, viewW * 0.3) };
+  }
+
+  /**
+   * scene: { bird: {x, y, v}, tubes: [[k, right, middle], ...], score, next: k of the next tube or null,
+   *          overlay: bool, dead: bool, flash: 0..1, timeMs, showScore: bool, flapAge: ms since last flap }
+   */
+  draw(scene) {
+    const { ctx, s, sprites } = this;
+    if (!sprites) return;
+    const W = this.widthPx;
+    const H = this.heightPx;
+    const p = this.physics;
+    const { birdLeft } = this.layout();
+    const camX = scene.bird.x - birdLeft;
+    const X = (wx) => (wx - camX) * s;
+    const Y = (wy) => (WORLD_H - wy) * s;
+
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.drawImage(sprites.sky, 0, 0);
+    tile(ctx, sprites.cloudTile, camX * 0.15 * s, 8 * s, W);
+    tile(ctx, sprites.cityTile, camX * 0.45 * s, Y(0) - sprites.cityTile.height, W);
+
+    // tubes
+    const half = p.window / 2;
+    const tw = p.tube_width;
+    for (const [, right, middle] of scene.tubes) {
+      const left = right - tw;
+      const x0 = X(left);
+      if (x0 > W || X(right) < 0) continue;
+      const bw = sprites.tubeBody.width;
+      const topEnd = Y(middle + half); // pixel y of the upper tube's lower end
+      ctx.drawImage(sprites.tubeBody, 0, 0, bw, Math.max(1, topEnd), Math.round(x0), 0, bw, Math.max(1, topEnd));
+      const botStart = Y(middle - half);
+      const botH = Y(0) - botStart;
+      if (botH > 0) ctx.drawImage(sprites.tubeBody, 0, 0, bw, botH, Math.round(x0), botStart, bw, botH);
+      const cx = Math.round(X(left - (sprites.capW - tw) / 2));
+      ctx.drawImage(sprites.tubeCap, cx, Math.round(topEnd - sprites.capH * s));
+      ctx.drawImage(sprites.tubeCap, cx, Math.round(botStart));
+    }
+
+    // ground
+    tile(ctx, sprites.groundTile, camX * s, Y(0), W);
+
+    if (scene.overlay) this._overlay(scene, X, Y);
+
+    this._bird(scene, X(scene.bird.x), Y(scene.bird.y));
+
+    if (scene.showScore) this._score(String(scene.score), W / 2, H * 0.13, H * 0.11);
+
+    if (scene.flash > 0) {
+      ctx.fillStyle = `rgba(255,255,255,${0.85 * scene.flash})`;
+      ctx.fillRect(0, 0, W, H);
+    }
+  }
+
+  _bird(scene, sx, sy) {
+    const { ctx } = this;
+    const s = this.s * BIRD_SCALE;
+    const v = scene.bird.v;
+    const tilt = scene.dead ? 1.25 : Math.max(-0.45, Math.min(1.2, -v * 0.28));
+    const flapping = !scene.dead && (v > 0 || scene.flapAge < 180);
+    const wing = scene.dead ? 0 : Math.sin(scene.timeMs / (flapping ? 45 : 110));
+    ctx.save();
+    ctx.translate(sx, sy);
+    ctx.rotate(tilt);
+    ctx.scale(s, s);
+    ctx.lineWidth = 0.7;
+    ctx.strokeStyle = "#3a2a10";
+    // tail
+    ctx.fillStyle = "#e8a317";
+    ctx.beginPath();
+    ctx.moveTo(-4.6, -0.6);
+    ctx.lineTo(-7.2, -2.2);
+    ctx.lineTo(-6.8, 1.6);
+    ctx.closePath();
+    ctx.fill();
+    ctx.stroke();
+    // body
+    ctx.fillStyle = "#f8d23a";
+    ctx.beginPath();
+    ctx.ellipse(0, 0, 5.4, 4.4, 0, 0, Math.PI * 2);
+    ctx.fill();
+    ctx.stroke();
+    // belly
+    ctx.fillStyle = "#fdf0a6";
+    ctx.beginPath();
+    ctx.ellipse(0.6, 2.0, 3.4, 1.9, 0, 0, Math.PI * 2);
+    ctx.fill();
+    // wing
+    ctx.fillStyle = "#fbe77c";
+    ctx.beginPath();
+    ctx.ellipse(-1.8, 0.4 - wing * 1.4, 2.8, 1.7 + Math.abs(wing) * 0.4, -0.25 - wing * 0.45, 0, Math.PI * 2);
+    ctx.fill();
+    ctx.stroke();
+    // eye
+    ctx.fillStyle = "#fff";
+    ctx.beginPath();
+    ctx.arc(2.4, -1.7, 1.9, 0, Math.PI * 2);
+    ctx.fill();
+    ctx.stroke();
+    if (scene.dead) {
+      ctx.beginPath();
+      ctx.moveTo(1.7, -2.4);
+      ctx.lineTo(3.1, -1.0);
+      ctx.moveTo(3.1, -2.4);
+      ctx.lineTo(1.7, -1.0);
+      ctx.stroke();
+    } else {
+      ctx.fillStyle = "#1d2433";
+      ctx.beginPath();
+      ctx.arc(3.0, -1.6, 0.85, 0, Math.PI * 2);
+      ctx.fill();
+      ctx.fillStyle = "#fff";
+      ctx.beginPath();
+      ctx.arc(3.3, -1.95, 0.3, 0, Math.PI * 2);
+      ctx.fill();
+    }
+    // beak
+    ctx.fillStyle = "#f26b2a";
+    ctx.beginPath();
+    ctx.moveTo(4.2, 0.0);
+    ctx.quadraticCurveTo(7.6, 0.3, 7.8, 1.1);
+    ctx.quadraticCurveTo(6.0, 2.5, 4.0, 1.9);
+    ctx.closePath();
+    ctx.fill();
+    ctx.stroke();
+    ctx.beginPath();
+    ctx.moveTo(4.3, 1.15);
+    ctx.lineTo(7.4, 1.15);
+    ctx.stroke();
+    ctx.restore();
+  }
+
+  _score(text, x, y, size) {
+    const { ctx } = this;
+    ctx.font = `900 ${Math.round(size)}px "Trebuchet MS", "Arial Black", system-ui, sans-serif`;
+    ctx.textAlign = "center";
+    ctx.textBaseline = "middle";
+    ctx.lineJoin = "round";
+    ctx.lineWidth = size * 0.16;
+    ctx.strokeStyle = "#1d2433";
+    ctx.strokeText(text, x, y);
+    ctx.fillStyle = "#fff";
+    ctx.fillText(text, x, y);
+  }
+
+  _overlay(scene, X, Y) {
+    const { ctx, s } = this;
+    const next = scene.tubes.find((t) => t[0] === scene.next);
+    if (!next) return;
+    const [, right, middle] = next;
+    const p = this.physics;
+    // the counting frame: the window's middle line over the episode's stretch, the goal at (dx, dy) = (0, 0)
+    ctx.save();
+    ctx.setLineDash([3 * s, 2 * s]);
+    ctx.lineWidth = Math.max(1, 0.6 * s);
+    ctx.strokeStyle = "rgba(255,255,255,0.9)";
+    ctx.beginPath();
+    ctx.moveTo(X(right - p.tube_spacing), Y(middle));
+    ctx.lineTo(X(right), Y(middle));
+    ctx.stroke();
+    ctx.strokeStyle = "rgba(29,36,51,0.75)";
+    ctx.beginPath();
+    ctx.moveTo(X(scene.bird.x), Y(scene.bird.y));
+    ctx.lineTo(X(right), Y(middle));
+    ctx.stroke();
+    ctx.restore();
+    ctx.fillStyle = "#fff";
+    ctx.beginPath();
+    ctx.arc(X(right), Y(middle), 1.6 * s, 0, Math.PI * 2);
+    ctx.fill();
+    // beacons
+    ctx.font = `700 ${Math.round(4 * s)}px system-ui, sans-serif`;
+    ctx.textAlign = "center";
+    ctx.textBaseline = "middle";
+    BEACONS.forEach(([dx, dy], i) => {
+      const bx = X(right - dx);
+      const by = Y(middle + dy);
+      star(ctx, bx, by, (i === 4 ? 5 : 4) * s, BEACON_COLORS[i]);
+      ctx.fillStyle = "#1d2433";
+      ctx.fillText(String(i + 1), bx, by + 0.3 * s);
+    });
+    // the true hitbox
+    ctx.strokeStyle = "#e0483e";
+    ctx.lineWidth = Math.max(1, 0.5 * s);
+    ctx.beginPath();
+    ctx.arc(X(scene.bird.x), Y(scene.bird.y), p.bird_radius * s, 0, Math.PI * 2);
+    ctx.stroke();
+    // the counting state, as the learner sees it
+    const dx = right - scene.bird.x;
+    const dy = scene.bird.y - middle;
+    const label = `dx ${dx.toFixed(0)}   dy ${dy >= 0 ? "+" : "−"}${Math.abs(dy).toFixed(1)}`;
+    ctx.font = `700 ${Math.round(5 * s)}px ui-monospace, monospace`;
+    ctx.textAlign = "left";
+    ctx.textBaseline = "middle";
+    const tx = 4 * s;
+    const ty = Y(-GROUND_H / 2 - 3);
+    const w = ctx.measureText(label).width + 4 * s;
+    ctx.fillStyle = "rgba(29,36,51,0.8)";
+    roundRect(ctx, tx - 2 * s, ty - 4 * s, w, 8 * s, 2 * s);
+    ctx.fill();
+    ctx.fillStyle = "#fff";
+    ctx.fillText(label, tx, ty);
+  }
+}
