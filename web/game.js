@@ -134,7 +134,7 @@ const app = {
   errors: [],
   bannerTimer: null,
   hiddenPauses: 0,
-  frames: { deltas: [], draw: [] },
+  frames: { deltas: [], draw: [], x: [] },
   flashUntil: 0,
   messages: 0,
 };
@@ -593,15 +593,18 @@ function scene(now) {
 let lastFrame = null;
 function frame(now) {
   const t0 = performance.now();
-  renderer.draw(scene(now));
+  const sc = scene(now);
+  renderer.draw(sc);
   const t1 = performance.now();
   const f = app.frames;
   if (lastFrame !== null) {
     f.deltas.push(now - lastFrame);
     f.draw.push(t1 - t0);
+    f.x.push(app.phase === "playing" ? sc.bird.x : null);
     if (f.deltas.length > FRAME_SAMPLES) {
       f.deltas.shift();
       f.draw.shift();
+      f.x.shift();
     }
   }
   lastFrame = now;
@@ -627,8 +630,14 @@ window.demoshape = {
   get overlay() { return app.overlay; },
   get physics() { return { ...app.physics }; },
   get canvas() { return { css: [ui.canvas.clientWidth, ui.canvas.clientHeight], px: [ui.canvas.width, ui.canvas.height] }; },
-  frames() { return { deltas: app.frames.deltas.slice(), draw: app.frames.draw.slice() }; },
-  resetFrames() { app.frames.deltas.length = 0; app.frames.draw.length = 0; lastFrame = null; },
+  /** rAF deltas (ms), draw times (ms) and the bird's drawn x (world units; null when not playing). */
+  frames() {
+    const f = app.frames;
+    return { deltas: f.deltas.slice(), draw: f.draw.slice(), x: f.x.slice(), tickRate: app.tickRate };
+  },
+  resetFrames() { app.frames = { deltas: [], draw: [], x: [] }; lastFrame = null; },
+  /** Sends a raw protocol message, as a player could from the console (the tests use it for errors). */
+  send(msg) { return send(msg); },
   setOverlay,
 };
 

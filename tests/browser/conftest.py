@@ -53,6 +53,12 @@ def live_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[LiveServer
 
 
 @pytest.fixture(scope="session")
+def base_url(live_server: LiveServer) -> str:
+    """Replaces pytest-base-url's fixture (an instance-method fixture that pytest 9 warns about)."""
+    return live_server.url
+
+
+@pytest.fixture(scope="session")
 def screenshots() -> Path:
     shutil.rmtree(SCREENSHOTS, ignore_errors=True)
     SCREENSHOTS.mkdir(parents=True, exist_ok=True)

@@ -1,0 +1,230 @@
+"""The game page in real headless Chromium against a real server: play, record, replay, faults."""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+import pytest
+from playwright.sync_api import Page, expect
+
+from tests.browser.conftest import ARTIFACTS, PAUSE_TIMEOUT
+from tests.browser.driver import (
+    check_replays,
+    enter_name,
+    fly,
+    frame_report,
+    hide,
+    hook,
+    open_page,
+    show,
+    stored_episodes,
+    verify_all,
+    wait_phase,
+)
+from tests.browser.live_server import LiveServer
+
+
+def _unique(name: str) -> str:
+    return f"{name}-{time.monotonic_ns() % 10**9}"
+
+
+def test_play_record_replay_and_restart(page: Page, live_server: LiveServer, screenshots: Path) -> None:
+    open_page(page, live_server)
+    page.wait_for_timeout(200)
+    page.screenshot(path=screenshots / "1-name-entry.png")
+    player = _unique("Ada")
+    enter_name(page, player)
+    expect(page.locator("#hud-player")).to_have_text(player)
+    page.wait_for_timeout(300)
+    page.screenshot(path=screenshots / "2-ready.png")
+
+    page.evaluate("window.demoshape.resetFrames()")
+    page.keyboard.press("Space")
+    wait_phase(page, "playing")
+    first = hook(page, "gameId")
+    fly(page, tubes=1, until="tube")
+    page.screenshot(path=screenshots / "3-playing.png")
+    page.keyboard.press("b")
+    assert hook(page, "overlay") is True
+    expect(page.locator("#overlay-toggle")).to_be_checked()
+    fly(page, tubes=2, until="tube")
+    page.screenshot(path=screenshots / "4-overlay-on.png")
+    page.locator("#overlay-toggle").uncheck()
+    assert hook(page, "overlay") is False
+    last = fly(page, tubes=2)
+    frames = page.evaluate("window.demoshape.frames()")
+    over = hook(page, "lastOver")
+    assert over["game_id"] == first and over["reason"] == "crashed"
+    assert last["over"] == "crashed" and over["successes"] == last["k"] == 2
+    expect(page.locator("#over-score")).to_have_text(str(over["successes"]))
+    page.wait_for_timeout(250)
+    page.screenshot(path=screenshots / "5-game-over.png")
+
+    # what the page counted is what the server stored, and the stored game replays exactly
+    page.wait_for_function(f"window.demoshape.counts.recorded === {over['episodes']}")
+    assert hook(page, "counts") == {"recorded": over["episodes"], "succeeded": over["successes"]}
+    expect(page.locator("#count-recorded")).to_have_text(str(over["episodes"]))
+    game = check_replays(live_server, first)
+    assert game["status"] == "over" and game["end_reason"] == "crashed"
+
+    # the frame loop, measured by the page itself while it played at the server's 30 ticks per second
+    report = frame_report(frames)
+    ARTIFACTS.mkdir(exist_ok=True)
+    (ARTIFACTS / "frame_times.json").write_text(json.dumps(report, indent=2))
+    print("\nframe times while playing:", json.dumps(report))
+    assert report["frames"] > 100
+    assert report["raf_ms"]["mean"] < 25, report  # the display's rate (60 Hz here), not the 30 Hz ticks
+    assert report["draw_ms"]["p95"] < 8, report
+    assert report["bird_step_error_units"]["p95"] < 0.25, report
+
+    # one key restarts; keys mashed right at the crash do not
+    page.wait_for_timeout(700)
+    page.keyboard.press("Space")
+    wait_phase(page, "playing")
+    second = hook(page, "gameId")
+    assert second != first
+    fly(page, tubes=0)  # no flaps but the first: falls to the floor
+    assert hook(page, "lastOver")["game_id"] == second
+    page.keyboard.press("Space")
+    assert hook(page, "phase") == "over"  # still locked right after the crash
+    check_replays(live_server, second)
+    items = live_server.get("/api/demonstrations", player=player, limit=500)
+    page.wait_for_function(f"window.demoshape.counts.recorded === {items['total']}")
+    assert hook(page, "counts")["succeeded"] == sum(i["success"] for i in items["items"])
+    verify_all(live_server)
+    assert page.demoshape_errors == []  # type: ignore[attr-defined]
+
+
+def test_reconnects_after_the_server_drops_the_socket(
+    page: Page, live_server: LiveServer, screenshots: Path
+) -> None:
+    open_page(page, live_server)
+    player = _unique("Grace")
+    enter_name(page, player)
+    page.keyboard.press("Space")
+    wait_phase(page, "playing")
+    cut = hook(page, "gameId")
+    fly(page, tubes=1, until="tube")
+
+    live_server.stop()  # SIGTERM: the server closes every play socket and stores the games in flight
+    wait_phase(page, "disconnected", timeout=10)
+    expect(page.locator("#banner")).to_contain_text("Connection lost")
+    expect(page.locator("#conn-text")).to_have_text("offline")
+    page.wait_for_timeout(200)
+    page.screenshot(path=screenshots / "6-disconnected.png")
+    time.sleep(1.0)
+    live_server.start()
+
+    wait_phase(page, "ready", timeout=20)  # backoff: 0.5 s, 1 s, 2 s, ... until the server answers
+    assert hook(page, "reconnects") == 1
+    expect(page.locator("#banner")).to_contain_text("Back online")
+    game = check_replays(live_server, cut)
+    assert game["end_reason"] in ("disconnected", "server_stopped")  # uvicorn closes sockets first
+    items = stored_episodes(live_server, cut, 2)
+    assert [(i["success"], i["complete"]) for i in items] == [(True, True), (False, False)]
+
+    page.keyboard.press("Space")
+    wait_phase(page, "playing")
+    fresh = hook(page, "gameId")
+    assert fresh != cut
+    fly(page, tubes=0)
+    check_replays(live_server, fresh)
+    # the cut game's acknowledgements never arrived; the page counted its episodes over REST
+    total = live_server.get("/api/demonstrations", player=player, limit=500)["total"]
+    page.wait_for_function(f"window.demoshape.counts.recorded === {total}", timeout=10_000)
+    assert hook(page, "counts")["succeeded"] == 1
+    verify_all(live_server)
+
+
+def test_hidden_tab_pauses_and_a_long_absence_ends_the_game(
+    page: Page, live_server: LiveServer, screenshots: Path
+) -> None:
+    open_page(page, live_server)
+    enter_name(page, _unique("Hedy"))
+    page.keyboard.press("Space")
+    wait_phase(page, "playing")
+    game_id = hook(page, "gameId")
+    fly(page, tubes=1, until="tube")
+
+    hide(page)
+    wait_phase(page, "paused")
+    page.wait_for_timeout(300)
+    t = hook(page, "state")["t"]
+    page.wait_for_timeout(700)
+    assert hook(page, "state")["t"] == t, "the server kept ticking a hidden game"
+    show(page)
+    expect(page.locator("#screen-paused")).to_be_visible()
+    page.screenshot(path=screenshots / "7-paused.png")
+    page.keyboard.press("Space")
+    wait_phase(page, "playing")
+    page.wait_for_function(f"window.demoshape.state.t > {t + 5}")
+
+    hide(page)  # and stay away longer than the server's pause timeout
+    wait_phase(page, "over", timeout=PAUSE_TIMEOUT + 5)
+    assert hook(page, "lastOver")["reason"] == "pause_timeout"
+    expect(page.locator("#over-reason")).to_contain_text("hidden too long")
+    show(page)
+    game = check_replays(live_server, game_id)
+    assert game["end_reason"] == "pause_timeout"
+    last = stored_episodes(live_server, game_id, 2)[-1]
+    assert (last["success"], last["complete"]) == (False, False)
+
+
+def test_a_name_with_html_is_shown_as_text(page: Page, live_server: LiveServer) -> None:
+    dialogs: list[str] = []
+    page.on("dialog", lambda d: (dialogs.append(d.message), d.dismiss()))
+    open_page(page, live_server)
+    name = "<img src=x onerror=alert(1)>"
+    enter_name(page, name)
+    expect(page.locator("#hud-player")).to_have_text(name)
+    assert page.locator("#hud-player img").count() == 0
+    assert page.locator("img").count() == 0
+    assert hook(page, "player") == name
+    page.wait_for_timeout(300)
+    assert dialogs == []
+
+
+def test_server_errors_are_shown_in_words(page: Page, live_server: LiveServer) -> None:
+    open_page(page, live_server)
+    page.click("#name-submit")
+    expect(page.locator("#name-error")).to_contain_text("enter a name")
+    enter_name(page, _unique("Emmy"))
+    page.evaluate("window.demoshape.send({type: 'flap'})")  # no game yet
+    expect(page.locator("#banner")).to_contain_text("no game running")
+    page.evaluate("window.demoshape.send({type: 'warp'})")
+    expect(page.locator("#banner")).to_contain_text("unknown message type 'warp'")
+    assert [e["code"] for e in hook(page, "errors")] == ["no_game", "unknown_type"]
+    assert hook(page, "phase") == "ready"
+
+
+@pytest.mark.parametrize("viewport", [{"width": 390, "height": 780}])
+def test_phone_tap_flaps_and_the_canvas_is_crisp(
+    browser, live_server: LiveServer, screenshots: Path, viewport: dict[str, int]
+) -> None:  # type: ignore[no-untyped-def]
+    context = browser.new_context(viewport=viewport, device_scale_factor=3, has_touch=True, is_mobile=True)
+    try:
+        page = context.new_page()
+        open_page(page, live_server)
+        enter_name(page, _unique("Tap"))
+        css_w, css_h = hook(page, "canvas")["css"]
+        px_w, px_h = hook(page, "canvas")["px"]
+        assert (px_w, px_h) == (round(css_w * 3), round(css_h * 3))
+        assert css_w <= viewport["width"] and css_h <= viewport["height"]
+        page.locator("#game").tap()
+        wait_phase(page, "playing")
+        flaps = 0
+        deadline = time.monotonic() + 8
+        while hook(page, "state")["t"] < 60 and time.monotonic() < deadline:
+            st = hook(page, "state")
+            if st["y"] < st["m"] and st["v"] < 0:
+                page.locator("#game").tap()
+                flaps += 1
+            time.sleep(0.01)
+        assert flaps > 0
+        page.screenshot(path=screenshots / "8-phone-playing.png")
+        wait_phase(page, "over", timeout=15)
+        check_replays(live_server, hook(page, "gameId"))
+    finally:
+        context.close()
