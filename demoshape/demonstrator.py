@@ -3,8 +3,8 @@
 It sees what a person's screen shows (the bird's height and speed, the next tube's window) and answers one bit
 per tick, exactly like a key press; it never touches the physics. Its policy: aim for the middle of the next
 window plus an offset drawn anew each episode, flap when below the aim and falling, miss a wanted flap with
-probability ``miss`` and flap for no reason (while falling) with probability ``spurious``. ``skill`` in [0, 1] shrinks the
-offset spread: skill 1 aims at the middle, skill 0 anywhere within the window.
+probability ``miss`` and flap for no reason (while falling) with probability ``spurious``. ``skill`` in [0, 1]
+shrinks the offset spread: skill 1 aims at the middle, skill 0 anywhere within the window.
 """
 
 from __future__ import annotations

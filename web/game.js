@@ -87,6 +87,9 @@ const ui = {
   ready: $("screen-ready"),
   readyNote: $("ready-note"),
   paused: $("screen-paused"),
+  pausedHint: $("paused-hint"),
+  disconnected: $("screen-disconnected"),
+  disconnectedText: $("disconnected-text"),
   over: $("screen-over"),
   overScore: $("over-score"),
   overBest: $("over-best"),
@@ -142,12 +145,20 @@ const app = {
 const renderer = new Renderer(ui.canvas);
 
 function setPhase(phase) {
+  if (phase === "paused") ui.pausedHint.replaceChildren(kbd("Space"), " or tap to carry on");
   app.phase = phase;
   document.body.dataset.phase = phase;
   ui.name.hidden = phase !== "name";
   ui.ready.hidden = phase !== "ready";
-  ui.paused.hidden = phase !== "paused";
+  ui.paused.hidden = phase !== "paused" && phase !== "resuming";
+  ui.disconnected.hidden = phase !== "disconnected";
   ui.over.hidden = phase !== "over";
+}
+
+function kbd(text) {
+  const k = document.createElement("kbd");
+  k.textContent = text;
+  return k;
 }
 
 function showBanner(text, kind = "error", ms = 0) {
@@ -284,7 +295,9 @@ function scheduleReconnect(prefix) {
   const delay = Math.round(base * (0.8 + 0.4 * Math.random()));
   app.reconnectAttempt += 1;
   const secs = (delay / 1000).toFixed(1);
-  showBanner(`${prefix ? prefix + " " : ""}Connection lost. Reconnecting in ${secs} s (attempt ${app.reconnectAttempt})…`);
+  const text = `Reconnecting in ${secs} s (attempt ${app.reconnectAttempt})…`;
+  ui.disconnectedText.textContent = text;
+  showBanner(`${prefix ? prefix + " " : ""}Connection lost. ${text}`);
   app.reconnectTimer = setTimeout(connect, delay);
 }
 
@@ -463,11 +476,32 @@ function press() {
       if (send({ type: "flap" })) app.lastFlapSent = now;
       break;
     case "paused":
-      if (document.visibilityState === "visible" && send({ type: "resume" })) setPhase("playing");
+      if (document.visibilityState === "visible") resumeAfterCountdown();
       break;
     default:
       break;
   }
+}
+
+const RESUME_COUNTDOWN = 3;
+const RESUME_STEP_MS = 450;
+
+/** Resuming in mid-flight needs a moment to find the bird again: 3, 2, 1, then the protocol's resume. */
+function resumeAfterCountdown() {
+  setPhase("resuming");
+  let n = RESUME_COUNTDOWN;
+  const step = () => {
+    if (app.phase !== "resuming") return; // hidden again, dropped or ended meanwhile
+    if (n === 0) {
+      ui.pausedHint.textContent = "";
+      if (send({ type: "resume" })) setPhase("playing");
+      return;
+    }
+    ui.pausedHint.textContent = `Carrying on in ${n}…`;
+    n -= 1;
+    setTimeout(step, RESUME_STEP_MS);
+  };
+  step();
 }
 
 function setOverlay(on) {
@@ -531,7 +565,9 @@ ui.form.addEventListener("submit", async (ev) => {
 // episode in flight stored as incomplete, if the tab stays hidden longer than its pause timeout.
 document.addEventListener("visibilitychange", () => {
   if (document.visibilityState === "hidden") {
-    if ((app.phase === "playing" || app.phase === "starting") && app.game && !app.game.over) {
+    if (app.phase === "resuming") {
+      setPhase("paused"); // still paused on the server: the countdown had not finished
+    } else if ((app.phase === "playing" || app.phase === "starting") && app.game && !app.game.over) {
       if (send({ type: "pause" })) {
         app.hiddenPauses += 1;
         setPhase("paused");
@@ -569,13 +605,15 @@ function idleBird(now) {
 
 function scene(now) {
   const g = app.game;
-  const live = g && (app.phase === "playing" || app.phase === "paused" || app.phase === "over"
+  const live = g && (app.phase === "playing" || app.phase === "paused" || app.phase === "resuming"
+    || app.phase === "over"
     || app.phase === "starting" || app.phase === "disconnected");
   if (!live) {
     return { bird: idleBird(now), tubes: [], score: 0, next: null, overlay: false, dead: false, flash: 0,
       timeMs: now, showScore: false, flapAge: 1e9 };
   }
-  const bird = app.phase === "paused" ? g.state : (app.buffer.sample(now, g.over) || g.state);
+  const frozen = app.phase === "paused" || app.phase === "resuming";
+  const bird = frozen ? g.state : (app.buffer.sample(now, g.over) || g.state);
   return {
     bird,
     tubes: [...g.tubes.values()],
@@ -587,6 +625,7 @@ function scene(now) {
     timeMs: now,
     showScore: app.phase !== "over",
     flapAge: now - app.lastFlapAt,
+    dim: frozen || app.phase === "over" || app.phase === "disconnected" ? 0.28 : 0,
   };
 }
 
@@ -620,6 +659,8 @@ window.demoshape = {
   get gameId() { return app.game ? app.game.game_id : null; },
   get state() { return app.game ? { ...app.game.state } : null; },
   get over() { return app.game ? app.game.over : null; },
+  /** The tube windows known to the page: [k, right edge, window middle], by k. */
+  get tubes() { return app.game ? [...app.game.tubes.values()].sort((a, b) => a[0] - b[0]) : []; },
   get lastOver() { return app.lastOver; },
   get counts() { return { ...app.counts }; },
   get connected() { return app.wsOpen; },

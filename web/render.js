@@ -282,6 +282,11 @@ export class Renderer {
 
     this._bird(scene, X(scene.bird.x), Y(scene.bird.y));
 
+    if (scene.dim > 0) {
+      ctx.fillStyle = `rgba(18,26,48,${scene.dim})`;
+      ctx.fillRect(0, 0, W, H);
+    }
+
     if (scene.showScore) this._score(String(scene.score), W / 2, H * 0.13, H * 0.11);
 
     if (scene.flash > 0) {

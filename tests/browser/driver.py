@@ -44,24 +44,34 @@ def enter_name(page: Page, name: str) -> None:
     wait_phase(page, "ready")
 
 
-def fly(page: Page, tubes: int, timeout: float = 40.0, until: str = "over") -> dict[str, Any]:
-    """Presses Space like a simple player: flap when below the window's middle and falling, until ``tubes``
-    tubes are passed; then stop flapping, so that the bird falls and the game ends. Returns the last state.
+def aim(state: dict[str, Any], tubes: list[list[float]]) -> float:
+    """Where the simple player aims: the next window's middle, shifted toward the window after it (within
+    what the rise of one flap, about 23 units, leaves inside this window): big climbs get a head start.
+    """
+    m = state["m"]
+    after = next((t[2] for t in tubes if t[0] == state["k"] + 1), m)
+    return m + max(-14.0, min(3.0, after - m))
 
-    ``until="tube"`` returns as soon as ``tubes`` tubes are passed instead, with the game still running.
+
+def fly(page: Page, tubes: int, timeout: float = 40.0, until: str = "over", tick: int = 0) -> dict[str, Any]:
+    """Presses Space like a simple player: flap when below the aim and falling, until ``tubes`` tubes are
+    passed; then stop flapping, so that the bird falls and the game ends. Returns the last state.
+
+    ``until="tube"`` returns as soon as ``tubes`` tubes are passed (or the game ended before) instead;
+    ``until="tick"`` once the game has run ``tick`` ticks.
     """
     deadline = time.monotonic() + timeout
     st: dict[str, Any] | None = None
     while time.monotonic() < deadline:
-        phase, st = page.evaluate(f"[{HOOK}.phase, {HOOK}.state]")
-        if phase == "over" and until == "over":
+        phase, st, known = page.evaluate(f"[{HOOK}.phase, {HOOK}.state, {HOOK}.tubes]")
+        if phase == "over":
             return st
         if st is not None and phase == "playing":
-            if st["k"] >= tubes and until == "tube":
+            if (until == "tube" and st["k"] >= tubes) or (until == "tick" and st["t"] >= tick):
                 return st
-            if st["k"] < tubes and st["y"] < st["m"] and st["v"] < 0:
+            if st["k"] < tubes and st["y"] < aim(st, known) and st["v"] < 0:
                 page.keyboard.press("Space")
-        time.sleep(0.005)
+        time.sleep(0.004)
     raise AssertionError(f"the game did not reach {until!r} in {timeout} s; last state {st}")
 
 
@@ -86,7 +96,8 @@ def check_replays(server: LiveServer, game_id: str) -> dict[str, Any]:
         demo = server.get(f"/api/demonstrations/{item['episode_id']}")
         assert (demo["success"], demo["complete"]) == (episode.success, episode.complete)
         for name in TRAJECTORY_FIELDS:
-            assert np.array_equal(np.asarray(demo["trajectory"][name]), np.asarray(getattr(episode, name))), name
+            stored = np.asarray(demo["trajectory"][name])
+            assert np.array_equal(stored, np.asarray(getattr(episode, name))), name
     return game
 
 

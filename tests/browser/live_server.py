@@ -47,7 +47,8 @@ class LiveServer:
     def start(self) -> LiveServer:
         self.data_dir.mkdir(parents=True, exist_ok=True)
         exe = Path(sys.executable).with_name("demoshape")
-        cmd = [str(exe), "serve", "--host", "127.0.0.1", "--port", str(self.port), "--database", self.database]
+        cmd = [str(exe), "serve", "--host", "127.0.0.1", "--port", str(self.port)]
+        cmd += ["--database", self.database]
         with self.log.open("ab") as log:
             self.proc = subprocess.Popen(cmd, env=self.env, stdout=log, stderr=subprocess.STDOUT)
         self.wait_healthy()

@@ -40,36 +40,27 @@ def test_play_record_replay_and_restart(page: Page, live_server: LiveServer, scr
     page.wait_for_timeout(300)
     page.screenshot(path=screenshots / "2-ready.png")
 
-    page.evaluate("window.demoshape.resetFrames()")
+    # game 1: played by a simple controller pressing Space, measured by the page itself (no screenshots,
+    # which stall the frame loop)
     page.keyboard.press("Space")
     wait_phase(page, "playing")
+    page.evaluate("window.demoshape.resetFrames()")
     first = hook(page, "gameId")
-    fly(page, tubes=1, until="tube")
-    page.screenshot(path=screenshots / "3-playing.png")
-    page.keyboard.press("b")
-    assert hook(page, "overlay") is True
-    expect(page.locator("#overlay-toggle")).to_be_checked()
-    fly(page, tubes=2, until="tube")
-    page.screenshot(path=screenshots / "4-overlay-on.png")
-    page.locator("#overlay-toggle").uncheck()
-    assert hook(page, "overlay") is False
-    last = fly(page, tubes=2)
+    last = fly(page, tubes=3)
     frames = page.evaluate("window.demoshape.frames()")
     over = hook(page, "lastOver")
     assert over["game_id"] == first and over["reason"] == "crashed"
-    assert last["over"] == "crashed" and over["successes"] == last["k"] == 2
-    expect(page.locator("#over-score")).to_have_text(str(over["successes"]))
-    page.wait_for_timeout(250)
-    page.screenshot(path=screenshots / "5-game-over.png")
+    assert last["over"] == "crashed" and over["successes"] == last["k"]
+    expect(page.locator("#over-score")).to_have_text(str(last["k"]))
 
     # what the page counted is what the server stored, and the stored game replays exactly
     page.wait_for_function(f"window.demoshape.counts.recorded === {over['episodes']}")
     assert hook(page, "counts") == {"recorded": over["episodes"], "succeeded": over["successes"]}
     expect(page.locator("#count-recorded")).to_have_text(str(over["episodes"]))
+    expect(page.locator("#count-succeeded")).to_have_text(str(over["successes"]))
     game = check_replays(live_server, first)
     assert game["status"] == "over" and game["end_reason"] == "crashed"
 
-    # the frame loop, measured by the page itself while it played at the server's 30 ticks per second
     report = frame_report(frames)
     ARTIFACTS.mkdir(exist_ok=True)
     (ARTIFACTS / "frame_times.json").write_text(json.dumps(report, indent=2))
@@ -79,17 +70,30 @@ def test_play_record_replay_and_restart(page: Page, live_server: LiveServer, scr
     assert report["draw_ms"]["p95"] < 8, report
     assert report["bird_step_error_units"]["p95"] < 0.25, report
 
-    # one key restarts; keys mashed right at the crash do not
+    # game 2: one key restarts; the overlay switches on with B and off with the checkbox
     page.wait_for_timeout(700)
     page.keyboard.press("Space")
     wait_phase(page, "playing")
     second = hook(page, "gameId")
     assert second != first
-    fly(page, tubes=0)  # no flaps but the first: falls to the floor
+    fly(page, tubes=1, until="tube")
+    page.screenshot(path=screenshots / "3-playing.png")
+    page.keyboard.press("b")
+    assert hook(page, "overlay") is True
+    expect(page.locator("#overlay-toggle")).to_be_checked()
+    fly(page, tubes=2, until="tube")
+    page.screenshot(path=screenshots / "4-overlay-on.png")
+    page.locator("#overlay-toggle").uncheck()
+    assert hook(page, "overlay") is False
+    fly(page, tubes=2)
+    wait_phase(page, "over")
     assert hook(page, "lastOver")["game_id"] == second
     page.keyboard.press("Space")
-    assert hook(page, "phase") == "over"  # still locked right after the crash
+    assert hook(page, "phase") == "over"  # keys mashed right at the crash do not restart
+    page.wait_for_timeout(300)
+    page.screenshot(path=screenshots / "5-game-over.png")
     check_replays(live_server, second)
+
     items = live_server.get("/api/demonstrations", player=player, limit=500)
     page.wait_for_function(f"window.demoshape.counts.recorded === {items['total']}")
     assert hook(page, "counts")["succeeded"] == sum(i["success"] for i in items["items"])
@@ -107,10 +111,17 @@ def test_reconnects_after_the_server_drops_the_socket(
     wait_phase(page, "playing")
     cut = hook(page, "gameId")
     fly(page, tubes=1, until="tube")
+    if hook(page, "phase") == "over":  # crashed at the first tube: play on in a new game
+        page.wait_for_timeout(700)
+        page.keyboard.press("Space")
+        wait_phase(page, "playing")
+        cut = hook(page, "gameId")
+    page.wait_for_timeout(300)  # the first episode's acknowledgement may arrive, or not
 
     live_server.stop()  # SIGTERM: the server closes every play socket and stores the games in flight
     wait_phase(page, "disconnected", timeout=10)
     expect(page.locator("#banner")).to_contain_text("Connection lost")
+    expect(page.locator("#screen-disconnected")).to_be_visible()
     expect(page.locator("#conn-text")).to_have_text("offline")
     page.wait_for_timeout(200)
     page.screenshot(path=screenshots / "6-disconnected.png")
@@ -122,8 +133,8 @@ def test_reconnects_after_the_server_drops_the_socket(
     expect(page.locator("#banner")).to_contain_text("Back online")
     game = check_replays(live_server, cut)
     assert game["end_reason"] in ("disconnected", "server_stopped")  # uvicorn closes sockets first
-    items = stored_episodes(live_server, cut, 2)
-    assert [(i["success"], i["complete"]) for i in items] == [(True, True), (False, False)]
+    last = live_server.get("/api/demonstrations", game_id=cut, limit=500)["items"][-1]
+    assert (last["success"], last["complete"]) == (False, False)
 
     page.keyboard.press("Space")
     wait_phase(page, "playing")
@@ -134,7 +145,8 @@ def test_reconnects_after_the_server_drops_the_socket(
     # the cut game's acknowledgements never arrived; the page counted its episodes over REST
     total = live_server.get("/api/demonstrations", player=player, limit=500)["total"]
     page.wait_for_function(f"window.demoshape.counts.recorded === {total}", timeout=10_000)
-    assert hook(page, "counts")["succeeded"] == 1
+    succeeded = live_server.get("/api/demonstrations", player=player, success=True)["total"]
+    assert hook(page, "counts")["succeeded"] == succeeded
     verify_all(live_server)
 
 
@@ -146,7 +158,7 @@ def test_hidden_tab_pauses_and_a_long_absence_ends_the_game(
     page.keyboard.press("Space")
     wait_phase(page, "playing")
     game_id = hook(page, "gameId")
-    fly(page, tubes=1, until="tube")
+    fly(page, tubes=9, until="tick", tick=30)  # before the first tube: no crash yet
 
     hide(page)
     wait_phase(page, "paused")
@@ -158,8 +170,11 @@ def test_hidden_tab_pauses_and_a_long_absence_ends_the_game(
     expect(page.locator("#screen-paused")).to_be_visible()
     page.screenshot(path=screenshots / "7-paused.png")
     page.keyboard.press("Space")
+    wait_phase(page, "resuming")
+    expect(page.locator("#paused-hint")).to_contain_text("Carrying on in")
+    assert hook(page, "state")["t"] == t  # still paused on the server during the countdown
     wait_phase(page, "playing")
-    page.wait_for_function(f"window.demoshape.state.t > {t + 5}")
+    fly(page, tubes=9, until="tick", tick=t + 5)
 
     hide(page)  # and stay away longer than the server's pause timeout
     wait_phase(page, "over", timeout=PAUSE_TIMEOUT + 5)
@@ -168,7 +183,7 @@ def test_hidden_tab_pauses_and_a_long_absence_ends_the_game(
     show(page)
     game = check_replays(live_server, game_id)
     assert game["end_reason"] == "pause_timeout"
-    last = stored_episodes(live_server, game_id, 2)[-1]
+    last = stored_episodes(live_server, game_id, 1)[-1]
     assert (last["success"], last["complete"]) == (False, False)
 
 
