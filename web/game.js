@@ -297,7 +297,8 @@ function scheduleReconnect(prefix) {
   const secs = (delay / 1000).toFixed(1);
   const text = `Reconnecting in ${secs} s (attempt ${app.reconnectAttempt})…`;
   ui.disconnectedText.textContent = text;
-  showBanner(`${prefix ? prefix + " " : ""}Connection lost. ${text}`);
+  if (prefix) showBanner(prefix);
+  else hideBanner(); // the "Connection lost" card says it
   app.reconnectTimer = setTimeout(connect, delay);
 }
 

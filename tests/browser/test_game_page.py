@@ -120,8 +120,8 @@ def test_reconnects_after_the_server_drops_the_socket(
 
     live_server.stop()  # SIGTERM: the server closes every play socket and stores the games in flight
     wait_phase(page, "disconnected", timeout=10)
-    expect(page.locator("#banner")).to_contain_text("Connection lost")
-    expect(page.locator("#screen-disconnected")).to_be_visible()
+    expect(page.locator("#screen-disconnected")).to_contain_text("Connection lost")
+    expect(page.locator("#disconnected-text")).to_contain_text("Reconnecting in")
     expect(page.locator("#conn-text")).to_have_text("offline")
     page.wait_for_timeout(200)
     page.screenshot(path=screenshots / "6-disconnected.png")
