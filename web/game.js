@@ -1,5 +1,15 @@
 // The demoshape game page: sends key presses over the play socket (server/play.py, docs/protocol.md) and draws
 // what the server says. The server simulates the game; this page never decides what happened.
+//
+// Phases: name -> connecting -> ready -(Space: start + flap)-> starting -> playing -> over -(Space)-> starting
+//   playing -(tab hidden: `pause`)-> paused -(Space: 3-2-1, then `resume`)-> resuming -> playing; the server
+//   ends a game paused longer than its pause timeout (its episode in flight is stored incomplete, unsuccessful).
+//   Any phase -(socket closed)-> disconnected -(backoff 0.5 s, 1 s, 2 s ... 10 s)-> ready (a new game).
+// Counts: "recorded"/"succeeded" come from the server's `stored` acknowledgements; after a drop, the episodes
+//   of the cut game (stored by the server, never acknowledged) are read from GET /api/demonstrations?game_id=.
+// Drawing: states arrive at the tick rate; the bird is drawn a little behind the newest tick, interpolated
+//   between ticks (StateBuffer), at the display's rate, at devicePixelRatio.
+// Test hooks: window.demoshape (phase, state, tubes, counts, lastOver, frames(), resetFrames(), send(), ...).
 
 import { MAX_ASPECT, MIN_ASPECT, Renderer } from "./render.js";
 

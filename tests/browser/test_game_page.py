@@ -189,7 +189,9 @@ def test_hidden_tab_pauses_and_a_long_absence_ends_the_game(
 
 def test_a_name_with_html_is_shown_as_text(page: Page, live_server: LiveServer) -> None:
     dialogs: list[str] = []
+    requests: list[str] = []
     page.on("dialog", lambda d: (dialogs.append(d.message), d.dismiss()))
+    page.on("request", lambda r: requests.append(r.url))
     open_page(page, live_server)
     name = "<img src=x onerror=alert(1)>"
     enter_name(page, name)
@@ -199,6 +201,10 @@ def test_a_name_with_html_is_shown_as_text(page: Page, live_server: LiveServer) 
     assert hook(page, "player") == name
     page.wait_for_timeout(300)
     assert dialogs == []
+    # everything the page loads comes from demoshape itself: no CDN, playable offline
+    origin = live_server.url.replace("http://", "")
+    assert requests and all(u.split("://", 1)[1].startswith(origin + "/") for u in requests), requests
+    assert {u.rsplit("/", 1)[-1] for u in requests} >= {"", "style.css", "game.js", "render.js"}
 
 
 def test_server_errors_are_shown_in_words(page: Page, live_server: LiveServer) -> None:
