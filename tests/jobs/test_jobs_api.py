@@ -107,12 +107,12 @@ def test_a_server_killed_during_a_run_finishes_it_after_restart(tmp_path: Path) 
     live = LiveServer(tmp_path / "data", env=WORKER).start()
     try:
         seen: list[dict[str, Any]] = []
-        job = _submit(live, "/api/runs", {"maze": "fig3", "conditions": ["none", "reward-only"], "runs": 8,
-                                          "episodes": 200, "seed": 2})
-        _wait(live, job["id"], until=("running",), seen=seen)
-        while seen[-1]["done"] < seen[-1]["total"] * 0.2:
-            _wait(live, job["id"], until=("running",), seen=seen)
-            time.sleep(0.2)
+        job = _submit(live, "/api/runs", {"maze": "fig3", "conditions": ["none", "reward-only"], "runs": 40,
+                                          "episodes": 1500, "seed": 2})
+        while not (seen and seen[-1]["status"] == "running" and seen[-1]["done"] >= seen[-1]["total"] * 0.1):
+            assert not seen or seen[-1]["status"] in ("queued", "running"), seen[-1]
+            _wait(live, job["id"], until=("running", "succeeded", "failed", "cancelled"), seen=seen)
+            time.sleep(0.05)
         live.kill()
         live.start()
         final = _wait(live, job["id"], seen=seen, timeout=180)
