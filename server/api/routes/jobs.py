@@ -9,7 +9,7 @@ from __future__ import annotations
 import hashlib
 import json
 from datetime import UTC, datetime
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, Literal, TypeVar
 
 from fastapi import APIRouter, Header, Query, Request
 from fastapi.responses import JSONResponse
@@ -23,9 +23,10 @@ from server.api.deps import DbDep, Researcher
 from server.errors import ApiError
 from server.jobs import work
 from storage import data, jobs
-from storage.models import Job
+from storage.models import Job, Run
 
 router = APIRouter(tags=["jobs"], dependencies=[Researcher])
+T = TypeVar("T")
 
 Kind = Literal["none", "init", "shaping", "rl-value", "reward-only", "flat"]
 MAX_WORK = 50_000_000
@@ -172,12 +173,11 @@ def _run_config(body: RunIn, db: DbDep) -> tuple[StudyConfig, list[str] | None]:
         raise ApiError(422, "unknown_maze", f"no shipped maze {body.maze!r}; expected one of "
                        f"{', '.join(maze_mod.SHIPPED)} or an uploaded layout")
     ids: list[str] | None = None
+    wins = 0
     radii: tuple[float, ...] = (0.0, 2.0, 5.0, 10.0)
     demos: tuple[int, ...] = (5, 20, 100)
     if body.analysis_id is not None:
-        analysis = jobs.get_analysis(db, body.analysis_id)
-        if analysis is None:
-            raise ApiError(404, "not_found", f"no analysis {body.analysis_id!r}")
+        analysis = _found(jobs.get_analysis(db, body.analysis_id), "analysis", body.analysis_id)
         ids = list(analysis.params["episode_ids"])
         radii = tuple(analysis.params["radii"])
         wins = sum(1 for d in data.demonstrations_by_ids(db, ids) if d.success)
@@ -198,7 +198,6 @@ def _run_config(body: RunIn, db: DbDep) -> tuple[StudyConfig, list[str] | None]:
     except ValueError as exc:
         raise ApiError(422, "invalid_run", str(exc)) from None
     if ids is not None:
-        wins = sum(1 for d in data.demonstrations_by_ids(db, ids) if d.success)
         need = max([d for d, _ in plan(config)[0]], default=0)
         if need > wins:
             raise ApiError(422, "too_few_demonstrations",
@@ -236,11 +235,14 @@ def list_jobs(db: DbDep, status: Literal["queued", "running", "succeeded", "fail
     return {"total": total, "items": [job_document(j) for j in rows]}
 
 
+def _found(row: T | None, what: str, key: str) -> T:
+    if row is None:
+        raise ApiError(404, "not_found", f"no {what} {key[:40]!r}")
+    return row
+
+
 def _job(db: DbDep, job_id: str) -> Job:
-    job = jobs.get_job(db, job_id) if len(job_id) <= 32 else None
-    if job is None:
-        raise ApiError(404, "not_found", f"no job {job_id[:40]!r}")
-    return job
+    return _found(jobs.get_job(db, job_id) if len(job_id) <= 32 else None, "job", job_id)
 
 
 @router.get("/jobs/{job_id}", summary="A job's status, progress, time left, error and links")
@@ -282,9 +284,7 @@ def list_analyses(db: DbDep, limit: Annotated[int, Query(ge=1, le=500)] = 50,
 
 @router.get("/analyses/{analysis_id}", summary="An analysis: its demonstrations, counts, beacons, L and R^2")
 def get_analysis(analysis_id: str, db: DbDep) -> dict[str, Any]:
-    row = jobs.get_analysis(db, analysis_id) if len(analysis_id) <= 32 else None
-    if row is None:
-        raise ApiError(404, "not_found", f"no analysis {analysis_id[:40]!r}")
+    row = _found(jobs.get_analysis(db, analysis_id) if len(analysis_id) <= 32 else None, "analysis", analysis_id)
     return _analysis_document(row, jobs.get_job(db, row.job_id) if row.job_id else None, True)
 
 
@@ -305,11 +305,8 @@ def list_runs(db: DbDep, limit: Annotated[int, Query(ge=1, le=500)] = 50,
                                       for r in rows]}
 
 
-def _run(db: DbDep, run_id: str) -> Any:
-    row = jobs.get_run(db, run_id) if len(run_id) <= 32 else None
-    if row is None:
-        raise ApiError(404, "not_found", f"no run {run_id[:40]!r}")
-    return row
+def _run(db: DbDep, run_id: str) -> Run:
+    return _found(jobs.get_run(db, run_id) if len(run_id) <= 32 else None, "run", run_id)
 
 
 @router.get("/runs/{run_id}", summary="A run: its settings and job")
