@@ -28,3 +28,9 @@ def database_url(request: pytest.FixtureRequest, tmp_path) -> str:  # type: igno
     if request.param == "sqlite":
         return f"sqlite:///{tmp_path / 'test.sqlite3'}"
     return request.getfixturevalue("postgres").new_database()
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """Browser tests last: pytest-playwright's sync API keeps an event loop running in the main thread for the
+    rest of the session, and the protocol tests that follow would find ``asyncio.run`` refused."""
+    items.sort(key=lambda item: "playwright" in getattr(item, "fixturenames", ()))
