@@ -13,7 +13,7 @@ from pathlib import Path
 from fastapi import FastAPI
 from fastapi.staticfiles import StaticFiles
 
-from server import errors
+from server import dashboard, errors
 from server.api.routes import demonstrations, health, jobs, sessions
 from server.jobs.embedded import EmbeddedWorker
 from server.play import Hub
@@ -92,6 +92,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     for module in (health, sessions, demonstrations, jobs):
         app.include_router(module.router, prefix="/api")
     app.include_router(play_router)
+    app.include_router(dashboard.api)
+    app.include_router(dashboard.router)
     if WEB_DIR.is_dir():
         app.mount("/", StaticFiles(directory=WEB_DIR, html=True), name="web")
     return app
