@@ -1,0 +1,122 @@
+"""The dashboards in headless Chromium against a live server with its job worker: the token, an analysis and a
+run submitted from the forms, the progress bar to 100 %, the curves drawn, and two runs compared."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from playwright.sync_api import ConsoleMessage, Page, expect
+
+from tests.dashboard.conftest import submit, wait_job
+from tests.support.live import LiveServer
+
+
+def _traces(page: Page, figure: str) -> int:
+    return page.evaluate(f"(document.querySelector('#fig-{figure}').data || []).length")
+
+
+def _errors(page: Page) -> list[str]:
+    errors: list[str] = []
+
+    def on_console(msg: ConsoleMessage) -> None:
+        if msg.type == "error" and not msg.text.startswith("Failed to load resource"):  # the 401s before the token
+            errors.append(msg.text)
+
+    page.on("console", on_console)
+    page.on("pageerror", lambda exc: errors.append(str(exc)))
+    return errors
+
+
+def _shot(page: Page, screenshots: Path, name: str) -> None:
+    page.wait_for_timeout(300)
+    page.screenshot(path=screenshots / f"dashboard-{name}.png", full_page=True)
+
+
+def test_token_forms_progress_curves_and_compare(page: Page, dash_server: LiveServer, screenshots: Path) -> None:
+    errors = _errors(page)
+    page.goto("/dashboard/")
+    # without the token the researcher parts say what is missing
+    expect(page.locator("#auth-banner")).to_contain_text("needs the researcher token")
+    expect(page.locator("#stat-episodes")).not_to_have_text("0")
+    page.fill("#token", "wrong")
+    page.click("form.token button")
+    expect(page.locator("#auth-banner")).to_contain_text("did not accept")
+    page.fill("#token", dash_server.token)
+    page.click("form.token button")
+    expect(page.locator("#auth-banner")).to_be_hidden()
+    page.wait_for_function("document.querySelector('#fig-success-over-time').data?.length > 0")
+
+    # an analysis from the form, followed to the end
+    page.click("nav >> text=Analyses")
+    page.fill("#a-name", "bots <b>r=2</b>")
+    page.fill("#a-radii", "0, 2")
+    page.click("#a-submit")
+    expect(page.locator("#a-status .progress")).to_have_attribute("aria-valuenow", "100", timeout=60_000)
+    page.click("#a-result-link")
+    expect(page.locator("#analysis-name")).to_have_text("bots <b>r=2</b>")  # text, not markup
+    page.wait_for_function("document.querySelector('#fig-analysis-values').data?.length > 0")
+    assert _traces(page, "model-fit") == 3 and _traces(page, "analysis-counts") == 2
+    _shot(page, screenshots, "analysis")
+
+    # a small run from the form: the progress bar reaches 100 % and the curves are drawn
+    page.click("nav >> text=Runs")
+    page.wait_for_function("document.querySelector('#r-analysis').options.length > 1")
+    page.select_option("#r-maze", "cliff-walk")
+    page.select_option("#r-analysis", index=1)
+    page.fill("#r-name", "cliff walk from the form")
+    page.fill("#r-runs", "8")
+    page.fill("#r-episodes", "40")
+    page.check("input[name=condition][value=reward-only]")
+    page.click("#r-submit")
+    bar = page.locator("#r-status .progress")
+    expect(bar).to_be_visible()
+    _shot(page, screenshots, "runs-form")
+    expect(bar).to_have_attribute("aria-valuenow", "100", timeout=90_000)
+    expect(bar).to_have_attribute("data-status", "succeeded")
+    page.click("#r-result-link")
+    page.wait_for_function("document.body.dataset.job === 'succeeded' && document.body.dataset.conditionsDrawn")
+    conditions = int(page.evaluate("document.body.dataset.conditionsDrawn"))
+    assert conditions == 4  # none, init r=0, init r=2, reward-only
+    assert _traces(page, "curves") == 2 * conditions  # a band and a mean per condition
+    assert page.evaluate("document.querySelector('#fig-curves')._fullLayout.yaxis.type") == "log"
+    expect(page.locator("#run-progress .progress")).to_have_attribute("aria-valuenow", "100")
+    assert _traces(page, "policy") >= 4 and _traces(page, "values") >= 1
+    with page.expect_download() as dl:
+        page.click("#fig-curves >> xpath=ancestor::section//button[@data-download='csv']")
+    csv = Path(dl.value.path()).read_text().splitlines()
+    assert csv[0].startswith("none (95 % band) x,none (95 % band) y,none x,none y") and len(csv) == 1 + 80
+    page.uncheck("#log")
+    page.wait_for_function("document.querySelector('#fig-curves')._fullLayout.yaxis.type === 'linear'")
+    page.check("#log")
+    page.wait_for_function("document.querySelector('#fig-curves')._fullLayout.yaxis.type === 'log'")
+    _shot(page, screenshots, "run")
+
+    # a second run (through the API) and the compare page overlays both
+    first = page.url.split("id=")[1]
+    other = wait_job(dash_server, submit(dash_server, "/api/runs", {
+        "name": "cliff walk, seed 9", "maze": "cliff-walk", "conditions": ["none"], "runs": 8, "episodes": 40,
+        "seed": 9})["id"])
+    assert other["status"] == "succeeded"
+    page.click("nav >> text=Compare")
+    page.check(f"#compare-runs input[value='{first}']")
+    page.check(f"#compare-runs input[value='{other['links']['run'].rsplit('/', 1)[1]}']")
+    page.wait_for_function("document.querySelector('#fig-compare')?.data?.length >= 4")
+    means = page.evaluate("document.querySelector('#fig-compare').data.filter(t => t.fill !== 'toself')"
+                          ".map(t => [t.name, t.line.dash])")
+    assert {dash for _, dash in means} == {"solid", "dash"}
+    assert any(name.startswith("cliff walk, seed 9: none") for name, _ in means)
+    _shot(page, screenshots, "compare")
+
+    page.click("nav >> text=Demonstrations")
+    page.wait_for_function("document.querySelector('#fig-visit-counts').data?.length > 0 "
+                           "&& document.querySelector('#fig-trajectories').data?.length > 0")
+    expect(page.locator("#counts-info")).to_contain_text("matching successful episodes counted")
+    _shot(page, screenshots, "demos")
+    page.click("nav >> text=Overview")
+    page.wait_for_function("document.querySelector('#fig-success-over-time').data?.length > 0")
+    expect(page.locator("#recent-jobs .badge.succeeded").first).to_be_visible()
+    _shot(page, screenshots, "overview")
+    page.click("nav >> text=Analyses")
+    expect(page.locator("#analysis-list a").first).to_be_visible()
+    _shot(page, screenshots, "analyses")
+    assert errors == [], errors
