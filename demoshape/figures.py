@@ -48,9 +48,10 @@ def maze_policy(results: dict[str, Any], condition: str, max_arrows: int = 4000)
                              marker={"symbol": "x", "size": 14, "color": "green"}))
     fig.add_trace(go.Scatter(x=[maze["goal"][1]], y=[maze["goal"][0]], mode="markers", name="goal",
                              marker={"symbol": "circle", "size": 16, "color": "green"}))
-    fig.update_yaxes(autorange="reversed", scaleanchor="x", title="row")
-    fig.update_xaxes(title="column")
-    fig.update_layout(title=f"Fig. 3 - greedy policy after learning ({condition})", height=640)
+    fig.update_yaxes(autorange="reversed", scaleanchor="x", title="row", constrain="domain")
+    fig.update_xaxes(title="column", constrain="domain")
+    fig.update_layout(title=f"Fig. 3 - greedy policy after learning ({condition})", height=640,
+                      legend={"orientation": "h", "y": -0.12}, meta={"aspect": rows / cols})
     return fig
 
 
@@ -129,7 +130,7 @@ def _curve_traces(c: dict[str, Any], colour: str, label: str, log: bool, what: s
 
 def _curve_axes(fig: go.Figure, log: bool, what: str) -> None:
     ylabel = {"steps": "agent steps per episode"}.get(what, "cost = -return (log)" if log else "return")
-    fig.update_yaxes(type="log" if log else "linear", title=ylabel)
+    fig.update_yaxes(type="log" if log else "linear", title=ylabel, dtick="D2" if log else None)
     fig.update_xaxes(title="episode")
 
 
@@ -173,8 +174,8 @@ def success_over_time(times: Sequence[float], success: Sequence[bool], bins: int
     fig = go.Figure()
     if len(t):
         lo, hi = float(t.min()), float(t.max())
-        n = max(1, bins if hi > lo else 1)
-        edges = np.linspace(lo, hi if hi > lo else lo + 1.0, n + 1)
+        n = bins
+        edges = np.linspace(lo, max(hi, lo + 60.0 * bins), n + 1)  # bins of a minute at least
         which = np.clip(np.searchsorted(edges, t, side="right") - 1, 0, n - 1)
         counts = np.bincount(which, minlength=n)
         wins = np.bincount(which, weights=ok, minlength=n)
@@ -182,14 +183,15 @@ def success_over_time(times: Sequence[float], success: Sequence[bool], bins: int
         centres = (edges[:-1] + edges[1:]) / 2
         when = (centres[keep] * 1000).astype("datetime64[ms]").astype(str)
         rate = wins[keep] / counts[keep]
-        fig.add_trace(go.Bar(x=when, y=counts[keep], name="episodes", yaxis="y2", marker={"color": "#c9d6ea"},
+        fig.add_trace(go.Bar(x=when, y=counts[keep], name="episodes", marker={"color": "#c9d6ea"},
                              hovertemplate="%{y} episodes<extra></extra>"))
-        fig.add_trace(go.Scatter(x=when, y=rate, mode="lines+markers", name="success rate",
+        fig.add_trace(go.Scatter(x=when, y=rate, mode="lines+markers", name="success rate", yaxis="y2",
                                  line={"color": PALETTE[0], "width": 2},
                                  hovertemplate="%{y:.1%} successful<extra></extra>"))
     fig.update_layout(title=f"Success rate over time ({len(t)} episodes)", height=420,
-                      yaxis={"title": "success rate", "range": [0, 1], "tickformat": ".0%"},
-                      yaxis2={"title": "episodes", "overlaying": "y", "side": "right", "showgrid": False},
+                      yaxis={"title": "episodes", "rangemode": "tozero"},
+                      yaxis2={"title": "success rate", "range": [0, 1.05], "tickformat": ".0%", "overlaying": "y",
+                              "side": "right", "showgrid": False},
                       xaxis={"title": "recorded (UTC)"}, legend={"orientation": "h", "y": -0.25})
     return fig
 
@@ -229,9 +231,10 @@ def maze_value_map(maze: dict[str, Any], values: Sequence[float], title: str) ->
                              marker={"symbol": "x", "size": 12, "color": "#d62728"}))
     fig.add_trace(go.Scatter(x=[maze["goal"][1]], y=[maze["goal"][0]], mode="markers", name="goal",
                              marker={"symbol": "circle", "size": 14, "color": "#d62728"}))
-    fig.update_yaxes(autorange="reversed", scaleanchor="x", title="row")
-    fig.update_xaxes(title="column")
-    fig.update_layout(title=title, height=560, plot_bgcolor="#404040")
+    fig.update_yaxes(autorange="reversed", scaleanchor="x", title="row", constrain="domain")
+    fig.update_xaxes(title="column", constrain="domain")
+    fig.update_layout(title=title, height=560, plot_bgcolor="#404040", legend={"orientation": "h", "y": -0.12},
+                      meta={"aspect": rows / cols})
     return fig
 
 

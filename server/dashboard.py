@@ -51,7 +51,7 @@ def plotly_js() -> FileResponse:
 
 
 def _meta(fig: Figure, **meta: Any) -> Figure:
-    fig["layout"]["meta"] = meta
+    fig["layout"]["meta"] = {**(fig["layout"].get("meta") or {}), **meta}
     return fig
 
 

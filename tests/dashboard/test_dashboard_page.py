@@ -15,6 +15,12 @@ def _traces(page: Page, figure: str) -> int:
     return page.evaluate(f"(document.querySelector('#fig-{figure}').data || []).length")
 
 
+def _drawn(page: Page, *figures: str) -> None:
+    """Wait until every one of these figures has traces."""
+    test = " && ".join(f"document.querySelector('#fig-{f}')?.data?.length > 0" for f in figures)
+    page.wait_for_function(test)
+
+
 def _errors(page: Page) -> list[str]:
     errors: list[str] = []
 
@@ -54,7 +60,7 @@ def test_token_forms_progress_curves_and_compare(page: Page, dash_server: LiveSe
     expect(page.locator("#a-status .progress")).to_have_attribute("aria-valuenow", "100", timeout=60_000)
     page.click("#a-result-link")
     expect(page.locator("#analysis-name")).to_have_text("bots <b>r=2</b>")  # text, not markup
-    page.wait_for_function("document.querySelector('#fig-analysis-values').data?.length > 0")
+    _drawn(page, "analysis-values", "model-fit", "analysis-counts")
     assert _traces(page, "model-fit") == 3 and _traces(page, "analysis-counts") == 2
     _shot(page, screenshots, "analysis")
 
@@ -80,6 +86,7 @@ def test_token_forms_progress_curves_and_compare(page: Page, dash_server: LiveSe
     assert _traces(page, "curves") == 2 * conditions  # a band and a mean per condition
     assert page.evaluate("document.querySelector('#fig-curves')._fullLayout.yaxis.type") == "log"
     expect(page.locator("#run-progress .progress")).to_have_attribute("aria-valuenow", "100")
+    _drawn(page, "steps", "policy", "values")
     assert _traces(page, "policy") >= 4 and _traces(page, "values") >= 1
     with page.expect_download() as dl:
         page.click("#fig-curves >> xpath=ancestor::section//button[@data-download='csv']")
@@ -108,12 +115,11 @@ def test_token_forms_progress_curves_and_compare(page: Page, dash_server: LiveSe
     _shot(page, screenshots, "compare")
 
     page.click("nav >> text=Demonstrations")
-    page.wait_for_function("document.querySelector('#fig-visit-counts').data?.length > 0 "
-                           "&& document.querySelector('#fig-trajectories').data?.length > 0")
+    _drawn(page, "visit-counts", "trajectories")
     expect(page.locator("#counts-info")).to_contain_text("matching successful episodes counted")
     _shot(page, screenshots, "demos")
     page.click("nav >> text=Overview")
-    page.wait_for_function("document.querySelector('#fig-success-over-time').data?.length > 0")
+    _drawn(page, "success-over-time")
     expect(page.locator("#recent-jobs .badge.succeeded").first).to_be_visible()
     _shot(page, screenshots, "overview")
     page.click("nav >> text=Analyses")

@@ -217,6 +217,11 @@ export function figureCard(title, slug, { controls = [], tall = false } = {}) {
         const fig = await api(path);
         fig.layout = { ...fig.layout, autosize: true, height: undefined, margin: { l: 60, r: 30, t: 50, b: 50 } };
         if (!fig.layout.title || !fig.layout.title.text) fig.layout.title = undefined;
+        const aspect = fig.layout.meta && fig.layout.meta.aspect;
+        if (aspect) {  // a maze: as tall as its shape needs, within reason
+          const width = graph.clientWidth || 600;
+          graph.style.height = `${Math.round(Math.min(700, Math.max(280, (width - 140) * aspect + 170)))}px`;
+        }
         await Plotly.react(graph, fig.data, fig.layout, PLOT_CONFIG);
         current = fig;
         csv.disabled = json.disabled = false;
