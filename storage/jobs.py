@@ -12,7 +12,7 @@ import uuid
 from datetime import datetime, timedelta
 from typing import Any
 
-from sqlalchemy import func, select, update
+from sqlalchemy import case, func, select, update
 from sqlalchemy.orm import Session
 
 from storage.models import FINISHED_STATUSES, Analysis, Job, Run, utcnow
@@ -80,15 +80,24 @@ def claim_next(db: Session, worker: str) -> Job | None:
     return job
 
 
+def _ours(job_id: str, worker: str) -> Any:
+    return (Job.id == job_id) & (Job.status == "running") & (Job.worker == worker)
+
+
 def heartbeat(db: Session, job_id: str, worker: str, done: int, stage: str | None) -> tuple[bool, bool]:
-    """Record progress; returns (still ours, cancel requested). ``done`` only grows and stays below total."""
-    job = db.get(Job, job_id, with_for_update=False)
-    if job is None or job.status != "running" or job.worker != worker:
+    """Record progress; returns (still ours, cancel requested). ``done`` only grows and stays below total.
+
+    One conditional UPDATE, so that a beat racing with :func:`finish` can never write over the final row.
+    """
+    below_total = case((Job.total - 1 < done, Job.total - 1), else_=done)
+    result = db.execute(
+        update(Job).where(_ours(job_id, worker))
+        .values(done=case((Job.done < below_total, below_total), else_=Job.done), stage=stage,
+                heartbeat_at=utcnow())
+    )
+    if result.rowcount != 1:  # type: ignore[attr-defined]
         return False, False
-    job.done = max(job.done, min(done, job.total - 1))
-    job.stage = stage
-    job.heartbeat_at = utcnow()
-    return True, job.cancel_requested
+    return True, bool(db.scalar(select(Job.cancel_requested).where(Job.id == job_id)))
 
 
 def finish(db: Session, job_id: str, worker: str, status: str, *, error: str | None = None,
@@ -96,37 +105,27 @@ def finish(db: Session, job_id: str, worker: str, status: str, *, error: str | N
     """End a job this worker runs: ``succeeded`` sets done = total in the same transaction."""
     if status not in FINISHED_STATUSES:
         raise ValueError(f"not a final status: {status}")
-    job = db.get(Job, job_id)
-    if job is None or job.status != "running" or job.worker != worker:
-        return False
-    job.status = status
-    job.error = error
-    job.result = result
-    job.finished_at = utcnow()
+    values: dict[str, Any] = {"status": status, "error": error, "result": result, "finished_at": utcnow()}
     if status == "succeeded":
-        job.done = job.total
-    return True
+        values["done"] = Job.total
+    return db.execute(update(Job).where(_ours(job_id, worker)).values(**values)).rowcount == 1  # type: ignore[attr-defined]
 
 
 def release(db: Session, job_id: str, worker: str) -> bool:
     """A worker that stops (shutdown) hands its job back to the queue."""
-    result = db.execute(
-        update(Job).where(Job.id == job_id, Job.status == "running", Job.worker == worker)
-        .values(status="queued", worker=None)
-    )
+    result = db.execute(update(Job).where(_ours(job_id, worker)).values(status="queued", worker=None))
     return bool(result.rowcount)  # type: ignore[attr-defined]
 
 
 def request_cancel(db: Session, job_id: str) -> Job | None:
     """A queued job is cancelled at once; a running one when its worker next looks (within a heartbeat)."""
+    queued = db.execute(update(Job).where(Job.id == job_id, Job.status == "queued")
+                        .values(status="cancelled", finished_at=utcnow()))
+    if queued.rowcount != 1:  # type: ignore[attr-defined]
+        db.execute(update(Job).where(Job.id == job_id, Job.status == "running").values(cancel_requested=True))
     job = db.get(Job, job_id)
-    if job is None:
-        return None
-    if job.status == "queued":
-        job.status = "cancelled"
-        job.finished_at = utcnow()
-    elif job.status == "running":
-        job.cancel_requested = True
+    if job is not None:
+        db.refresh(job)
     return job
 
 
