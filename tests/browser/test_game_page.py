@@ -25,6 +25,23 @@ from tests.browser.driver import (
 )
 from tests.browser.live_server import LiveServer
 
+MASH_AT_CRASH = """() => new Promise(resolve => {
+  const giveUp = performance.now() + 15000;
+  const check = () => {
+    if (performance.now() > giveUp) {
+      resolve("no crash within 15 s: " + window.demoshape.phase);
+      return;
+    }
+    if (window.demoshape.phase === "over") {
+      window.dispatchEvent(new KeyboardEvent("keydown", {code: "Space", key: " "}));
+      resolve(window.demoshape.phase);
+    } else {
+      requestAnimationFrame(check);
+    }
+  };
+  check();
+})"""
+
 
 def _unique(name: str) -> str:
     return f"{name}-{time.monotonic_ns() % 10**9}"
@@ -86,10 +103,10 @@ def test_play_record_replay_and_restart(page: Page, live_server: LiveServer, scr
     page.locator("#overlay-toggle").uncheck()
     assert hook(page, "overlay") is False
     fly(page, tubes=2)
-    wait_phase(page, "over")
+    # keys mashed right at the crash do not restart: Space pressed in the very frame the page shows "over"
+    # (in the page, so that a slow machine cannot stretch the gap past the restart lock)
+    assert page.evaluate(MASH_AT_CRASH) == "over"
     assert hook(page, "lastOver")["game_id"] == second
-    page.keyboard.press("Space")
-    assert hook(page, "phase") == "over"  # keys mashed right at the crash do not restart
     page.wait_for_timeout(300)
     page.screenshot(path=screenshots / "5-game-over.png")
     check_replays(live_server, second)

@@ -41,7 +41,8 @@ export class ApiError extends Error {
 /** JSON from the API with the researcher token; errors become ApiError (and 401/403 show the token banner). */
 export async function api(path, { method = "GET", body, headers = {} } = {}) {
   const h = { ...headers };
-  if (token()) h.Authorization = `Bearer ${token()}`;
+  const used = token();
+  if (used) h.Authorization = `Bearer ${used}`;
   if (body !== undefined) h["Content-Type"] = "application/json";
   let response;
   try {
@@ -54,10 +55,11 @@ export async function api(path, { method = "GET", body, headers = {} } = {}) {
   try { doc = text ? JSON.parse(text) : null; } catch { doc = null; }
   if (!response.ok) {
     const e = doc && doc.error ? doc.error : { code: "error", message: text.slice(0, 200) || response.statusText };
-    if (response.status === 401 || response.status === 403) authProblem(response.status);
+    // an answer to a request sent with a token since replaced says nothing about the current one
+    if ((response.status === 401 || response.status === 403) && used === token()) authProblem(response.status);
     throw new ApiError(response.status, e.code, e.message);
   }
-  authOk();
+  if (used === token()) authOk();
   return doc;
 }
 
