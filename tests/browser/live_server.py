@@ -14,6 +14,8 @@ from typing import Any
 
 import httpx
 
+from tests.support.live import _STARTED
+
 
 def free_port() -> int:
     with socket.socket() as s:
@@ -51,6 +53,7 @@ class LiveServer:
         cmd += ["--database", self.database]
         with self.log.open("ab") as log:
             self.proc = subprocess.Popen(cmd, env=self.env, stdout=log, stderr=subprocess.STDOUT)
+        _STARTED.append(self.proc)
         self.wait_healthy()
         return self
 

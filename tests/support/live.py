@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import asyncio
+import atexit
 import json
 import signal
 import subprocess
@@ -20,6 +21,18 @@ FAST = {"DEMOSHAPE_TICK_RATE": "300", "DEMOSHAPE_MAX_MESSAGES_PER_SECOND": "1000
 """Settings that let tests play whole games in seconds (and no job worker: the jobs tests turn it on)."""
 
 
+_STARTED: list[subprocess.Popen[bytes]] = []
+"""Every server a test started: whatever a failing test left running is killed when pytest exits."""
+
+
+@atexit.register
+def _kill_leftovers() -> None:
+    for proc in _STARTED:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+
+
 class LiveServer:
     def __init__(self, data_dir: Path, database: str | None = None,
                  env: dict[str, str] | None = None) -> None:
@@ -35,6 +48,7 @@ class LiveServer:
     def start(self) -> LiveServer:
         self.data_dir.mkdir(parents=True, exist_ok=True)
         self.proc = start_server(self.data_dir, self.port, env=self.env, database=self.database)
+        _STARTED.append(self.proc)
         return self
 
     def stop(self) -> None:
