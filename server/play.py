@@ -27,6 +27,7 @@ from fastapi import APIRouter, WebSocket
 from sqlalchemy.orm import Session, sessionmaker
 from starlette.websockets import WebSocketState
 
+from demoshape.analysis import source_agent_space
 from demoshape.flappy import Episode, Game, Physics
 from server.settings import Settings
 from server.writer import Writer
@@ -107,6 +108,8 @@ class Hub:
         self.settings = settings
         self.sessions = sessions
         self.physics = Physics(tick_rate=settings.tick_rate)
+        self.beacons = source_agent_space(self.physics).to_list()
+        """The source task's agent space, for the page's overlay (the analyses use the same beacons)."""
         self.games: dict[str, LiveGame] = {}
         self.connections: set[Connection] = set()
         self._acks: deque[tuple[Connection, str]] = deque()
@@ -359,6 +362,7 @@ class Hub:
                     "player": info.player,
                     "tick_rate": self.settings.tick_rate,
                     "physics": self.physics.to_dict(),
+                    "beacons": self.beacons,
                     "limits": limits,
                 }
             )

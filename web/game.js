@@ -11,7 +11,7 @@
 //   between ticks (StateBuffer), at the display's rate, at devicePixelRatio.
 // Test hooks: window.demoshape (phase, state, tubes, counts, lastOver, frames(), resetFrames(), send(), ...).
 
-import { MAX_ASPECT, MIN_ASPECT, Renderer } from "./render.js";
+import { MAX_ASPECT, MIN_ASPECT, Renderer, setBeacons } from "./render.js";
 
 const DEFAULT_PHYSICS = {
   gravity: -0.1356, flap_velocity: 2.5, height: 200, start_y: 100, bird_radius: 2, tube_spacing: 80,
@@ -375,6 +375,7 @@ function onHello(msg) {
   const wasDisconnected = app.phase === "disconnected";
   app.tickRate = msg.tick_rate;
   app.physics = msg.physics || DEFAULT_PHYSICS;
+  setBeacons(msg.beacons);
   app.buffer = new StateBuffer(1000 / app.tickRate);
   resize();
   app.reconnectAttempt = 0;

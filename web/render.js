@@ -10,15 +10,13 @@ export const MAX_ASPECT = 1.25;
 const BIRD_SCALE = 1.15; // drawn body half-width ~5 units; the hitbox (radius 2) is shown in the overlay
 
 // The agent space of the source task (paper sec. 3.3, Fig. 2): beacon positions in counting coordinates
-// (dx = distance to the next tube's right edge, dy = height above its window's middle). These are
-// demoshape.analysis.source_agent_space(Physics(), beacon_seed=0): four seeded, the 5th next to the goal.
-export const BEACONS = [
-  [51, -46],
-  [3, -97],
-  [65, 83],
-  [49, 46],
-  [1, 0],
-];
+// (dx = distance to the next tube's right edge, dy = height above its window's middle), as the server's
+// `hello` sends them (demoshape.analysis.source_agent_space): four seeded, the 5th next to the goal.
+let BEACONS = [];
+
+export function setBeacons(beacons) {
+  BEACONS = Array.isArray(beacons) ? beacons.filter((b) => Array.isArray(b) && b.length === 2) : [];
+}
 const BEACON_COLORS = ["#ff5d8f", "#7b61ff", "#00c2ff", "#ff9f1c", "#fff04d"];
 
 function roundRect(ctx, x, y, w, h, r) {
