@@ -11,9 +11,13 @@ from contextlib import asynccontextmanager
 from pathlib import Path
 
 from fastapi import FastAPI
+from fastapi.middleware.cors import CORSMiddleware
+from fastapi.responses import JSONResponse
 from fastapi.staticfiles import StaticFiles
+from starlette.routing import Match, Mount
+from starlette.types import ASGIApp, Receive, Scope, Send
 
-from server import errors
+from server import errors, logsafe
 from server.api.routes import demonstrations, health, sessions
 from server.play import Hub
 from server.play import router as play_router
@@ -52,6 +56,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        logsafe.install()
         settings.data_dir.mkdir(parents=True, exist_ok=True)
         engine = make_engine(settings.resolved_database_url())
         upgrade(engine)
@@ -83,8 +88,46 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.settings = settings
     errors.install(app)
     for module in (health, sessions, demonstrations):
-        app.include_router(module.router, prefix="/api")
+        app.include_router(module.router, prefix="/api", responses=errors.COMMON_RESPONSES)
     app.include_router(play_router)
+    app.add_middleware(_RefuseNul)
+    cors = settings.cors_origin_list()
+    if cors:  # closed unless configured: without the middleware no response carries CORS headers
+        app.add_middleware(
+            CORSMiddleware,
+            allow_origins=cors,
+            allow_methods=["GET", "POST", "DELETE"],
+            allow_headers=["Authorization", "Content-Type"],
+            max_age=600,
+        )
     if WEB_DIR.is_dir():
-        app.mount("/", StaticFiles(directory=WEB_DIR, html=True), name="web")
+        app.router.routes.append(_WebMount("/", StaticFiles(directory=WEB_DIR, html=True), name="web"))
     return app
+
+
+class _WebMount(Mount):
+    """The game page at ``/``, never answering for ``/api``: a method an API route does not allow gets the
+    router's 405 with the right ``Allow``, an unknown API path the JSON 404."""
+
+    def matches(self, scope: Scope) -> tuple[Match, Scope]:
+        path = scope.get("path", "")
+        if path == "/api" or path.startswith("/api/"):
+            return Match.NONE, {}
+        return super().matches(scope)
+
+
+class _RefuseNul:
+    """A NUL character in a path or query is refused with 422 before any route sees it: PostgreSQL cannot
+    hold one in a text value, so it would otherwise fail deep in a query as a 500."""
+
+    def __init__(self, app: ASGIApp) -> None:
+        self.app = app
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] == "http":
+            raw = scope.get("raw_path", b"") + b"?" + scope.get("query_string", b"")
+            if b"%00" in raw or b"\x00" in raw or "\x00" in scope.get("path", ""):
+                body = errors.error_body("invalid_request", "NUL characters are not allowed in paths or queries")
+                await JSONResponse(body, 422)(scope, receive, send)
+                return
+        await self.app(scope, receive, send)

@@ -21,6 +21,7 @@ import uuid
 from collections import deque
 from dataclasses import dataclass
 from typing import Any
+from urllib.parse import urlsplit
 
 import orjson
 from fastapi import APIRouter, WebSocket
@@ -111,6 +112,7 @@ class Hub:
         self.connections: set[Connection] = set()
         self._acks: deque[tuple[Connection, str]] = deque()
         self._tokens: dict[str, SessionInfo] = {}
+        self.allowed_origins = settings.allowed_origin_list()
         self.writer = Writer(sessions, self._acks.extend, batch=settings.writer_batch)
         self.ticks = 0
         self.late_ticks = 0
@@ -333,6 +335,11 @@ class Hub:
 
     async def serve_socket(self, ws: WebSocket) -> None:
         await ws.accept()
+        origin = ws.headers.get("origin")
+        if origin is not None and not origin_allowed(origin, ws.headers.get("host"), self.allowed_origins):
+            await _refuse(ws, CLOSE_FORBIDDEN, "forbidden_origin",
+                          "pages from this origin may not play here (DEMOSHAPE_ALLOWED_ORIGINS)")
+            return
         token = ws.query_params.get("token")
         wanted = ws.query_params.get("session")
         if not token:
@@ -444,6 +451,17 @@ class Hub:
             "unknown_type",
             f"unknown message type {kind[:40]!r}; expected one of start, flap, pause, resume, end, ping",
         )
+
+
+def origin_allowed(origin: str, host: str | None, allowed: list[str] | None) -> bool:
+    """Whether a page from ``origin`` may open a play socket: one of ``allowed`` (``*``: any), or, when no list
+    is configured, the same host and port as the request's ``Host``."""
+    origin = origin.strip().rstrip("/").lower()
+    if allowed is not None:
+        return "*" in allowed or origin in allowed
+    if host is None:
+        return False
+    return urlsplit(origin).netloc == host.strip().lower()
 
 
 def _error(code: str, message: str) -> str:

@@ -34,8 +34,21 @@ class Settings(BaseSettings):
     """Seconds a game may stay paused before the server ends it."""
     max_import_bytes: int = Field(64 * 1024 * 1024, ge=1024)
     """Largest JSON Lines body ``POST /api/demonstrations/import`` accepts."""
+    allowed_origins: str | None = None
+    """Comma-separated origins (``https://host[:port]``) whose pages may open play sockets; ``*`` allows any.
+    Unset: only a page from the same host (and port) as the request's ``Host``. Sockets without an ``Origin``
+    header (not a browser) are allowed."""
+    cors_origins: str | None = None
+    """Comma-separated origins that may call the REST API from a browser (CORS); unset: none (CORS closed)."""
     writer_batch: int = Field(256, ge=1)
     """Most database writes grouped into one transaction by the writer thread."""
+
+    def allowed_origin_list(self) -> list[str] | None:
+        """The configured socket origins (normalised, without a trailing slash), or None for same-host."""
+        return _origins(self.allowed_origins)
+
+    def cors_origin_list(self) -> list[str]:
+        return _origins(self.cors_origins) or []
 
     def resolved_database_url(self) -> str:
         if self.database_url:
@@ -44,3 +57,9 @@ class Settings(BaseSettings):
 
     def backend(self) -> str:
         return self.resolved_database_url().split(":", 1)[0].split("+", 1)[0]
+
+
+def _origins(value: str | None) -> list[str] | None:
+    if value is None or not value.strip():
+        return None
+    return [o.strip().rstrip("/").lower() for o in value.split(",") if o.strip()]

@@ -7,6 +7,7 @@ from collections.abc import Iterator
 from typing import Annotated
 
 from fastapi import Depends, Request
+from fastapi.security import HTTPBearer
 from sqlalchemy.orm import Session
 
 from server.errors import ApiError
@@ -27,7 +28,11 @@ def get_settings(request: Request) -> Settings:
     return request.app.state.settings
 
 
-def require_researcher(request: Request) -> None:
+_bearer = HTTPBearer(auto_error=False, scheme_name="researcher", description="the researcher token")
+"""Only declares the scheme in OpenAPI; :func:`require_researcher` reads and checks the header itself."""
+
+
+def require_researcher(request: Request, _declared: Annotated[object, Depends(_bearer)] = None) -> None:
     """Researcher actions need ``Authorization: Bearer <token>`` with the server's researcher token."""
     header = request.headers.get("authorization")
     if not header:

@@ -11,12 +11,13 @@ import numpy as np
 from fastapi import APIRouter, Depends, Query, Request, Response
 from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import StreamingResponse
+from pydantic import BeforeValidator
 from sqlalchemy.orm import Session
 
 from demoshape.demos_format import Demonstration, DemosFormatError, dumps, iter_lines, loads
 from demoshape.flappy import TRAJECTORY_FIELDS
 from server.api.deps import DbDep, Researcher
-from server.errors import ApiError
+from server.errors import ApiError, responses
 from storage import data
 from storage.models import EpisodeRecord, GameRecord
 
@@ -24,15 +25,30 @@ router = APIRouter(tags=["demonstrations"])
 
 MAX_PAGE = 500
 MAX_ID_LENGTH = 64
+MAX_INT = 2**31 - 1
+"""Largest offset or length a query may name (the database's integers overflow further out)."""
+
+
+def _iso(value: object) -> object:
+    """Dates only as ISO 8601 text (pydantic alone would also take a number as a Unix time)."""
+    if isinstance(value, str):
+        try:
+            return datetime.fromisoformat(value)
+        except ValueError:
+            raise ValueError("expected an ISO 8601 date or date-time, e.g. 2026-01-31T12:00:00Z") from None
+    return value
+
+
+IsoDate = Annotated[datetime | None, BeforeValidator(_iso), Query(description="ISO 8601 date or date-time")]
 
 
 def _filter(
     player: str | None = None,
     success: bool | None = None,
     source: Literal["human", "bot"] | None = None,
-    since: datetime | None = None,
-    until: datetime | None = None,
-    min_length: Annotated[int | None, Query(ge=0)] = None,
+    since: IsoDate = None,
+    until: IsoDate = None,
+    min_length: Annotated[int | None, Query(ge=0, le=MAX_INT)] = None,
     game_id: str | None = None,
 ) -> data.DemoFilter:
     return data.DemoFilter(
@@ -72,12 +88,12 @@ def _parse_id(episode_id: str) -> tuple[str, int]:
     return parts
 
 
-@router.get("/demonstrations")
+@router.get("/demonstrations", responses=responses(422))
 def list_demonstrations(
     db: DbDep,
     f: FilterDep,
     limit: Annotated[int, Query(ge=1, le=MAX_PAGE)] = 50,
-    offset: Annotated[int, Query(ge=0)] = 0,
+    offset: Annotated[int, Query(ge=0, le=MAX_INT)] = 0,
 ) -> dict[str, Any]:
     """Stored episodes matching the filters, oldest first, one page at a time."""
     total = data.count_demonstrations(db, f)
@@ -85,7 +101,11 @@ def list_demonstrations(
     return {"total": total, "limit": limit, "offset": offset, "items": [_summary(*r) for r in rows]}
 
 
-@router.get("/demonstrations/export.jsonl")
+@router.get(
+    "/demonstrations/export.jsonl",
+    response_class=StreamingResponse,
+    responses={200: {"content": {"application/x-ndjson": {}}, "description": "JSON Lines"}, **responses(422)},
+)
 def export_jsonl(request: Request, f: FilterDep) -> StreamingResponse:
     """The matching episodes in the demonstrations JSON Lines format (``docs/formats.md``)."""
     sessions = request.app.state.sessions
@@ -108,7 +128,12 @@ def export_jsonl(request: Request, f: FilterDep) -> StreamingResponse:
     )
 
 
-@router.get("/demonstrations/export.npz")
+@router.get(
+    "/demonstrations/export.npz",
+    response_class=Response,
+    responses={200: {"content": {"application/octet-stream": {}}, "description": "NumPy .npz"},
+               **responses(422)},
+)
 def export_npz(db: DbDep, f: FilterDep) -> Response:
     """The matching episodes as one NumPy ``.npz``: concatenated per-tick arrays and per-episode columns."""
     demos = list(data.iter_demonstrations(db, f))
@@ -136,7 +161,19 @@ def export_npz(db: DbDep, f: FilterDep) -> Response:
     )
 
 
-@router.post("/demonstrations/import", status_code=201, dependencies=[Researcher])
+@router.post(
+    "/demonstrations/import",
+    status_code=201,
+    dependencies=[Researcher],
+    responses=responses(401, 403, 409, 413, 422),
+    openapi_extra={
+        "requestBody": {
+            "required": True,
+            "content": {"application/x-ndjson": {"schema": {"type": "string"}}},
+            "description": "demonstrations JSON Lines (docs/formats.md)",
+        }
+    },
+)
 async def import_jsonl(request: Request) -> dict[str, Any]:
     """Demonstrations JSON Lines in the body. The whole file is validated first: a bad line gets a 422 naming
     the line and field, and nothing of the file is stored."""
@@ -183,22 +220,31 @@ def _check_consistent(text: str, demos: list[Demonstration]) -> None:
     games: dict[str, Demonstration] = {}
     seen: set[tuple[str, int]] = set()
     for line, d in zip(numbers, demos, strict=True):
-        if len(d.game_id) > MAX_ID_LENGTH or not d.game_id:
+        if len(d.game_id) > MAX_ID_LENGTH or not d.game_id or "\x00" in d.game_id:
             raise ApiError(
                 422,
                 "invalid_demonstrations",
-                f"line {line}, field 'game_id': 1 to {MAX_ID_LENGTH} characters",
+                f"line {line}, field 'game_id': 1 to {MAX_ID_LENGTH} characters, no NUL",
                 line=line,
                 field="game_id",
             )
-        if len(d.player) > 64 or not d.player:
+        if len(d.player) > 64 or not d.player or "\x00" in d.player:
             raise ApiError(
                 422,
                 "invalid_demonstrations",
-                f"line {line}, field 'player': 1 to 64 characters",
+                f"line {line}, field 'player': 1 to 64 characters, no NUL",
                 line=line,
                 field="player",
             )
+        for field, value in (("seed", d.seed), ("episode_index", d.episode_index)):
+            if not -(2**63) <= value < 2**63:
+                raise ApiError(
+                    422,
+                    "invalid_demonstrations",
+                    f"line {line}, field {field!r}: outside the 64-bit integers the database stores",
+                    line=line,
+                    field=field,
+                )
         key = (d.game_id, d.episode_index)
         if key in seen:
             raise ApiError(
@@ -222,7 +268,7 @@ def _check_consistent(text: str, demos: list[Demonstration]) -> None:
                 )
 
 
-@router.get("/demonstrations/{episode_id}")
+@router.get("/demonstrations/{episode_id}", responses=responses(404))
 def get_demonstration(episode_id: str, db: DbDep) -> dict[str, Any]:
     """One episode with its game's seed and physics and its per-tick trajectory."""
     game_id, index = _parse_id(episode_id)
@@ -239,7 +285,7 @@ def get_demonstration(episode_id: str, db: DbDep) -> dict[str, Any]:
     return out
 
 
-@router.delete("/demonstrations/{episode_id}", dependencies=[Researcher])
+@router.delete("/demonstrations/{episode_id}", dependencies=[Researcher], responses=responses(401, 403, 404))
 def delete_demonstration(episode_id: str, db: DbDep) -> dict[str, Any]:
     """Removes one stored episode (researcher only)."""
     game_id, index = _parse_id(episode_id)
@@ -249,7 +295,7 @@ def delete_demonstration(episode_id: str, db: DbDep) -> dict[str, Any]:
     return {"deleted": episode_id}
 
 
-@router.get("/games/{game_id}")
+@router.get("/games/{game_id}", responses=responses(404))
 def get_game(game_id: str, db: DbDep) -> dict[str, Any]:
     """A game's seed, physics, input log and how it ended."""
     g = data.get_game(db, game_id)

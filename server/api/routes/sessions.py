@@ -4,15 +4,16 @@ from __future__ import annotations
 
 import secrets
 import time
+import unicodedata
 import uuid
 from collections import defaultdict, deque
 from typing import Literal
 
 from fastapi import APIRouter, Request
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, Field, field_validator
 
 from server.api.deps import DbDep, HubDep, SettingsDep
-from server.errors import ApiError
+from server.errors import ApiError, responses
 from server.play import SessionInfo, hash_token
 from storage import data
 
@@ -22,6 +23,13 @@ router = APIRouter(tags=["sessions"])
 class SessionIn(BaseModel):
     player: str = Field(min_length=1, max_length=64, description="The name the player typed")
     source: Literal["human", "bot"] = Field("human", description="bot for the scripted demonstrator")
+
+    @field_validator("player")
+    @classmethod
+    def _printable(cls, value: str) -> str:
+        if any(unicodedata.category(c) in ("Cc", "Cs") for c in value):
+            raise ValueError("the name may not hold control characters")
+        return value
 
 
 class SessionOut(BaseModel):
@@ -50,7 +58,7 @@ class _RateLimiter:
         return None
 
 
-@router.post("/sessions", status_code=201, response_model=SessionOut)
+@router.post("/sessions", status_code=201, response_model=SessionOut, responses=responses(400, 422, 429))
 def create_session(
     body: SessionIn, request: Request, db: DbDep, hub: HubDep, settings: SettingsDep
 ) -> SessionOut:
