@@ -15,7 +15,7 @@ from fastapi.middleware.cors import CORSMiddleware
 from fastapi.responses import JSONResponse
 from fastapi.staticfiles import StaticFiles
 from starlette.routing import Match, Mount
-from starlette.types import ASGIApp, Receive, Scope, Send
+from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from server import errors, logsafe
 from server.api.routes import demonstrations, health, sessions
@@ -90,7 +90,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     for module in (health, sessions, demonstrations):
         app.include_router(module.router, prefix="/api", responses=errors.COMMON_RESPONSES)
     app.include_router(play_router)
-    app.add_middleware(_RefuseNul)
+    app.add_middleware(_ApiGuard)
     cors = settings.cors_origin_list()
     if cors:  # closed unless configured: without the middleware no response carries CORS headers
         app.add_middleware(
@@ -116,9 +116,10 @@ class _WebMount(Mount):
         return super().matches(scope)
 
 
-class _RefuseNul:
-    """A NUL character in a path or query is refused with 422 before any route sees it: PostgreSQL cannot
-    hold one in a text value, so it would otherwise fail deep in a query as a 500."""
+class _ApiGuard:
+    """A NUL character in a path or query is refused with 422 before any route sees it (PostgreSQL cannot
+    hold one in a text value, so it would otherwise fail deep in a query as a 500); every HTTP response says
+    ``X-Content-Type-Options: nosniff``, so no browser takes player-supplied text in JSON for HTML."""
 
     def __init__(self, app: ASGIApp) -> None:
         self.app = app
@@ -128,6 +129,17 @@ class _RefuseNul:
             raw = scope.get("raw_path", b"") + b"?" + scope.get("query_string", b"")
             if b"%00" in raw or b"\x00" in raw or "\x00" in scope.get("path", ""):
                 body = errors.error_body("invalid_request", "NUL characters are not allowed in paths or queries")
-                await JSONResponse(body, 422)(scope, receive, send)
+                await JSONResponse(body, 422, headers=_NOSNIFF)(scope, receive, send)
                 return
+
+            async def send_nosniff(message: Message) -> None:
+                if message["type"] == "http.response.start":
+                    message["headers"] = [*message.get("headers", []), (b"x-content-type-options", b"nosniff")]
+                await send(message)
+
+            await self.app(scope, receive, send_nosniff)
+            return
         await self.app(scope, receive, send)
+
+
+_NOSNIFF = {"X-Content-Type-Options": "nosniff"}

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
@@ -17,7 +18,8 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         help="SQLAlchemy URL; default DEMOSHAPE_DATABASE_URL or SQLite in DEMOSHAPE_DATA_DIR",
     )
     p.add_argument("--data-dir", default=None, help="data folder (default DEMOSHAPE_DATA_DIR or ./data)")
-    p.add_argument("--log-level", default="warning")
+    p.add_argument("--log-level", default=os.environ.get("DEMOSHAPE_LOG_LEVEL", "warning"),
+                   help="uvicorn's log level (default DEMOSHAPE_LOG_LEVEL or warning); tokens are always redacted")
     p.set_defaults(run=_serve)
 
     p = sub.add_parser("bot", help="the demonstrator playing through the real protocol")
