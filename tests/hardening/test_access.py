@@ -159,15 +159,12 @@ def test_tokens_are_compared_in_constant_time(monkeypatch: pytest.MonkeyPatch) -
 
     monkeypatch.setattr(deps.secrets, "compare_digest", spy)
 
-    class _Req:
-        headers = {"authorization": "Bearer guess"}
+    from types import SimpleNamespace
 
-        class app:  # noqa: N801
-            class state:  # noqa: N801
-                researcher_token = "the-real-token"
-
+    request = SimpleNamespace(headers={"authorization": "Bearer guess"},
+                              app=SimpleNamespace(state=SimpleNamespace(researcher_token="the-real-token")))
     with pytest.raises(Exception, match="researcher token"):
-        deps.require_researcher(_Req())  # type: ignore[arg-type]
+        deps.require_researcher(request)  # type: ignore[arg-type]
     assert calls == [(b"guess", b"the-real-token")]
     from server import play
 
