@@ -26,8 +26,9 @@ from typing import Any
 import httpx
 import numpy as np
 
-WORKER_BOTS = 300
-"""Bots per worker process before a second worker is used."""
+WORKER_BOTS = 1000
+"""Bots per worker process before a second worker is used (a bot of :mod:`server.soak` costs a few
+microseconds per state, so one process carries them all on two cores)."""
 RAMP_SECONDS = 2.0
 """The bots' connections are spread over this long."""
 WARMUP_SECONDS = 3.0
@@ -68,30 +69,23 @@ def wait_healthy(url: str, proc: subprocess.Popen[bytes] | None = None, timeout:
 
 
 def _worker(args: argparse.Namespace) -> int:
-    from server.bot import run_bots
+    from server.soak import run_load
 
     with contextlib.suppress(ImportError):
         import uvloop
 
-        uvloop.install()
-    start = time.perf_counter()
-    summary = asyncio.run(
-        run_bots(args.server, games=None, concurrency=args.bots, player=args.player,
-                 seconds=args.seconds + WARMUP_SECONDS, seed=args.seed, ack_timeout=15.0,
-                 ramp_seconds=RAMP_SECONDS)
-    )
-    steady = start + WARMUP_SECONDS
-    pairs = zip(summary.latencies, summary.latency_at, strict=True)
-    summary.latencies = [x for x, at in pairs if at >= steady]
-    out = summary.to_json()
+        asyncio.set_event_loop_policy(uvloop.EventLoopPolicy())
+    load = asyncio.run(run_load(args.server, args.bots, args.seconds + WARMUP_SECONDS, 0.0, WARMUP_SECONDS,
+                                ramp=RAMP_SECONDS, seed=args.seed, player=args.player))
+    good = load["good"]
     json.dump(
         {
-            "rates": [g["rate"] for g in out["games"] if g["rate"] is not None and g["ticks"] >= 60],
-            "latencies": out["latencies"],
-            "errors": out["errors"],
-            "games": len(out["games"]),
-            "finished": sum(len(g["finished"]) for g in out["games"]),
-            "stored": sum(len(g["stored"]) for g in out["games"]),
+            "rates": good.rates,
+            "latencies": good.latencies,
+            "errors": good.errors,
+            "games": good.games,
+            "finished": len(good.finished),
+            "stored": len(good.acked & good.finished),
         },
         sys.stdout,
     )

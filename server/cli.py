@@ -33,6 +33,19 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.set_defaults(run=_bot)
 
+    p = sub.add_parser("soak", help="K bot players (some misbehaving) for T minutes; tick rate, latency, "
+                       "memory, reconciliation")
+    p.add_argument("--players", type=int, default=200)
+    p.add_argument("--minutes", type=float, default=10.0)
+    p.add_argument("--misbehaving", type=float, default=0.1)
+    p.add_argument("--warmup", type=float, default=None)
+    p.add_argument("--server", default=None)
+    p.add_argument("--database", default=None)
+    p.add_argument("--server-pid", type=int, default=None)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(run=_soak)
+
     p = sub.add_parser("verify", help="replay every stored game and report any that does not match")
     p.add_argument("--database", default=None, metavar="URL", help="SQLAlchemy URL (default as for serve)")
     p.add_argument("--data-dir", default=None)
@@ -75,6 +88,17 @@ def _bot(args: argparse.Namespace) -> int:
     from server.bot import run_bots_cli
 
     return run_bots_cli(args)
+
+
+def _soak(args: argparse.Namespace) -> int:
+    from server.soak import main
+
+    argv = ["--players", str(args.players), "--minutes", str(args.minutes), "--misbehaving", str(args.misbehaving),
+            "--seed", str(args.seed)]
+    for name in ("warmup", "server", "database", "server_pid"):
+        if getattr(args, name) is not None:
+            argv += [f"--{name.replace('_', '-')}", str(getattr(args, name))]
+    return main(argv + (["--json"] if args.json else []))
 
 
 def _verify(args: argparse.Namespace) -> int:
