@@ -40,6 +40,7 @@ TUBES_AHEAD = 3
 
 CLOSE_GOING_AWAY = 1001
 CLOSE_MESSAGE_TOO_BIG = 1009
+CLOSE_TRY_AGAIN = 1013
 CLOSE_UNAUTHORIZED = 4401
 CLOSE_FORBIDDEN = 4403
 CLOSE_FLOOD = 4429
@@ -113,7 +114,9 @@ class Hub:
         self._acks: deque[tuple[Connection, str]] = deque()
         self._tokens: dict[str, SessionInfo] = {}
         self.allowed_origins = settings.allowed_origin_list()
-        self.writer = Writer(sessions, self._acks.extend, batch=settings.writer_batch)
+        self._failed: deque[tuple[str, Any]] = deque()
+        self.storage_failures = 0
+        self.writer = Writer(sessions, self._acks.extend, batch=settings.writer_batch, on_failed=self._failed.extend)
         self.ticks = 0
         self.late_ticks = 0
         self.episodes_finished = 0
@@ -243,6 +246,26 @@ class Hub:
         while acks:
             conn, text = acks.popleft()
             await conn.send(text)
+        if self._failed:
+            await self._storage_failed()
+
+    async def _storage_failed(self) -> None:
+        """Writes the writer gave up on (the database is gone): each game concerned ends now with a clear error,
+        and no more of it is written (see :mod:`server.writer`)."""
+        told: set[tuple[int, str]] = set()
+        while self._failed:
+            game_id, ack = self._failed.popleft()
+            self.storage_failures += 1
+            lg = self.games.get(game_id)
+            conn = lg.conn if lg is not None else (ack[0] if ack is not None else None)
+            if conn is None or (id(conn), game_id) in told:
+                continue
+            told.add((id(conn), game_id))
+            await conn.send(_error("storage_unavailable",
+                                   f"the database is unavailable: game {game_id} could not be stored past its last "
+                                   "stored episode and has ended; start a new game in a moment"))
+            if lg is not None:
+                await conn.send(self._over(lg, "storage_error"))
 
     def _flush_acks_nowait(self) -> None:
         self._acks.clear()
@@ -345,7 +368,12 @@ class Hub:
         if not token:
             await _refuse(ws, CLOSE_UNAUTHORIZED, "missing_token", "connect with ?session=<id>&token=<token>")
             return
-        info = await self.session_for(token)
+        try:
+            info = await self.session_for(token)
+        except Exception as exc:  # the database is gone and the session is not cached
+            log.warning("session lookup failed: %s", type(exc).__name__)
+            await _refuse(ws, CLOSE_TRY_AGAIN, "storage_unavailable", "the database is unavailable; try again shortly")
+            return
         if info is None:
             await _refuse(ws, CLOSE_UNAUTHORIZED, "invalid_token", "the token belongs to no session")
             return

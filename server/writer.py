@@ -5,6 +5,11 @@ The ticker never touches the database. It hands each write (a new game, a finish
 transaction of a few executemany statements (:func:`storage.data.write_batch`) and commits it, so an
 episode is committed within milliseconds of its end. After the commit the acknowledgements go back to the
 event loop (``on_stored``), which tells the players.
+
+When the database is gone (PostgreSQL restarting, a lost connection) a batch is retried for about 1.5 s, then
+given up: its items go to ``on_failed``, and every game with a failed write is *poisoned*: its later writes are
+dropped (so no game is ever stored with a hole in its episodes) and, once the database answers again, its row
+is marked ``interrupted`` with end reason ``storage_error``. What is stored always replays.
 """
 
 from __future__ import annotations
@@ -17,13 +22,32 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
+from sqlalchemy import update
+from sqlalchemy.exc import DBAPIError
 from sqlalchemy.orm import Session, sessionmaker
 
 from storage import data
+from storage.models import GameRecord, utcnow
 
 log = logging.getLogger("demoshape.writer")
 
 Record = data.NewGame | data.FinishedEpisode
+RETRIES = 5
+RETRY_SLEEP = 0.05
+"""The first retry waits 50 ms, each next one twice as long: about 1.5 s in all before a batch is given up."""
+
+
+def _is_connection_error(exc: Exception) -> bool:
+    return isinstance(exc, DBAPIError) and (exc.connection_invalidated or "OperationalError" in type(exc).__name__
+                                            or type(exc.orig).__name__ in ("OperationalError", "InterfaceError"))
+
+
+def _mark_failed(db: Session, game_ids: set[str]) -> None:
+    db.execute(
+        update(GameRecord)
+        .where(GameRecord.id.in_(sorted(game_ids)), GameRecord.status == "playing")
+        .values(status="interrupted", end_reason="storage_error", ended_at=utcnow())
+    )
 
 
 @dataclass
@@ -49,9 +73,14 @@ class _Batch:
 
 class Writer:
     def __init__(self, sessions: sessionmaker[Session], on_stored: Callable[[list[Any]], None],
-                 batch: int = 256) -> None:
+                 batch: int = 256, on_failed: Callable[[list[tuple[str, Any]]], None] | None = None) -> None:
         self._sessions = sessions
         self._on_stored = on_stored
+        self._on_failed = on_failed or (lambda _: None)
+        self._poisoned: set[str] = set()
+        """Games with a failed write: their later writes are dropped."""
+        self._to_mark: set[str] = set()
+        """Poisoned games whose row still says ``playing``: marked on the next successful transaction."""
         self._batch = batch
         self._queue: queue.SimpleQueue[_Item | None] = queue.SimpleQueue()
         self._thread = threading.Thread(target=self._run, name="demoshape-writer", daemon=True)
@@ -96,23 +125,35 @@ class Writer:
 
     def _write(self, items: list[_Item]) -> None:
         start = time.perf_counter()
+        dropped = [i for i in items if i.record.game_id in self._poisoned]
+        if dropped:
+            items = [i for i in items if i.record.game_id not in self._poisoned]
+            self.stats.failures += len(dropped)
+            self._done(len(dropped))
+            if not items:
+                return
         games = [i.record for i in items if isinstance(i.record, data.NewGame)]
         episodes = [i.record for i in items if isinstance(i.record, data.FinishedEpisode)]
-        for attempt in range(5):
+        lost_connection = False
+        for attempt in range(RETRIES):
             try:
                 with self._sessions.begin() as db:
+                    if self._to_mark:
+                        _mark_failed(db, self._to_mark)
                     data.write_batch(db, games, episodes)
+                self._to_mark.clear()
                 break
-            except Exception:  # a locked or lost database: retry, then one by one
-                log.exception("write of %d items failed (attempt %d)", len(items), attempt + 1)
-                time.sleep(0.05 * (attempt + 1))
+            except Exception as exc:  # a locked or lost database: retry, then give up (or isolate the bad item)
+                lost_connection = _is_connection_error(exc)
+                log.warning("write of %d items failed (attempt %d): %s", len(items), attempt + 1,
+                            type(exc).__name__)
+                time.sleep(RETRY_SLEEP * 2**attempt)
         else:
-            if len(items) > 1:
+            if len(items) > 1 and not lost_connection:
                 for item in items:
                     self._write([item])
                 return
-            self.stats.failures += 1
-            self._done(1)
+            self._fail(items)
             return
         ms = (time.perf_counter() - start) * 1000
         st = self.stats
@@ -124,6 +165,15 @@ class Writer:
         acks = [item.ack for item in items if item.ack is not None]
         if acks:
             self._on_stored(acks)
+        self._done(len(items))
+
+    def _fail(self, items: list[_Item]) -> None:
+        ids = sorted({i.record.game_id for i in items})
+        log.error("gave up writing %d items of %d games: the database does not answer", len(items), len(ids))
+        self._poisoned.update(ids)
+        self._to_mark.update(ids)
+        self.stats.failures += len(items)
+        self._on_failed([(i.record.game_id, i.ack) for i in items])
         self._done(len(items))
 
     def _done(self, n: int) -> None:

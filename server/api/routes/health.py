@@ -33,6 +33,7 @@ def health(db: DbDep, hub: HubDep, settings: SettingsDep) -> dict[str, Any]:
         "episodes_finished": hub.episodes_finished,
         "episodes_stored": hub.writer.stats.episodes,
         "writes_pending": hub.writer.pending(),
+        "writes_failed": hub.writer.stats.failures,
         "tick_ms": hub.tick_ms(),
     }
 

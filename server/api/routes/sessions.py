@@ -21,14 +21,15 @@ router = APIRouter(tags=["sessions"])
 
 
 class SessionIn(BaseModel):
-    player: str = Field(min_length=1, max_length=64, description="The name the player typed")
+    player: str = Field(min_length=1, max_length=64, pattern=r"^[^\x00-\x1f\x7f-\x9f]*$",
+                        description="The name the player typed (no control characters)")
     source: Literal["human", "bot"] = Field("human", description="bot for the scripted demonstrator")
 
     @field_validator("player")
     @classmethod
     def _printable(cls, value: str) -> str:
-        if any(unicodedata.category(c) in ("Cc", "Cs") for c in value):
-            raise ValueError("the name may not hold control characters")
+        if any(unicodedata.category(c) == "Cs" for c in value):  # a lone surrogate: no database can store it
+            raise ValueError("the name may not hold unpaired surrogates")
         return value
 
 
