@@ -8,7 +8,7 @@ from datetime import datetime
 from typing import Annotated, Any, Literal
 
 import numpy as np
-from fastapi import APIRouter, Depends, Query, Request, Response
+from fastapi import APIRouter, Depends, Path, Query, Request, Response
 from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import StreamingResponse
 from pydantic import BeforeValidator
@@ -29,6 +29,13 @@ MAX_INT = 2**31 - 1
 """Largest offset or length a query may name (the database's integers overflow further out)."""
 
 
+NO_NUL = r"^[^\x00]*$"
+"""Text parameters never hold NUL (PostgreSQL cannot store it; see ``server.app._ApiGuard``)."""
+Text = Annotated[str | None, Query(pattern=NO_NUL)]
+EpisodeId = Annotated[str, Path(pattern=NO_NUL, description="<game_id>:<index>")]
+GameId = Annotated[str, Path(pattern=NO_NUL)]
+
+
 def _iso(value: object) -> object:
     """Dates only as ISO 8601 text (pydantic alone would also take a number as a Unix time)."""
     if isinstance(value, str):
@@ -43,13 +50,13 @@ IsoDate = Annotated[datetime | None, BeforeValidator(_iso), Query(description="I
 
 
 def _filter(
-    player: str | None = None,
+    player: Text = None,
     success: bool | None = None,
     source: Literal["human", "bot"] | None = None,
     since: IsoDate = None,
     until: IsoDate = None,
     min_length: Annotated[int | None, Query(ge=0, le=MAX_INT)] = None,
-    game_id: str | None = None,
+    game_id: Text = None,
 ) -> data.DemoFilter:
     return data.DemoFilter(
         player=player,
@@ -269,7 +276,7 @@ def _check_consistent(text: str, demos: list[Demonstration]) -> None:
 
 
 @router.get("/demonstrations/{episode_id}", responses=responses(404))
-def get_demonstration(episode_id: str, db: DbDep) -> dict[str, Any]:
+def get_demonstration(episode_id: EpisodeId, db: DbDep) -> dict[str, Any]:
     """One episode with its game's seed and physics and its per-tick trajectory."""
     game_id, index = _parse_id(episode_id)
     row = data.get_demonstration(db, game_id, index)
@@ -286,7 +293,7 @@ def get_demonstration(episode_id: str, db: DbDep) -> dict[str, Any]:
 
 
 @router.delete("/demonstrations/{episode_id}", dependencies=[Researcher], responses=responses(401, 403, 404))
-def delete_demonstration(episode_id: str, db: DbDep) -> dict[str, Any]:
+def delete_demonstration(episode_id: EpisodeId, db: DbDep) -> dict[str, Any]:
     """Removes one stored episode (researcher only)."""
     game_id, index = _parse_id(episode_id)
     with db.begin():
@@ -296,7 +303,7 @@ def delete_demonstration(episode_id: str, db: DbDep) -> dict[str, Any]:
 
 
 @router.get("/games/{game_id}", responses=responses(404))
-def get_game(game_id: str, db: DbDep) -> dict[str, Any]:
+def get_game(game_id: GameId, db: DbDep) -> dict[str, Any]:
     """A game's seed, physics, input log and how it ended."""
     g = data.get_game(db, game_id)
     if g is None:
