@@ -14,7 +14,8 @@ COPY demoshape ./demoshape
 COPY server ./server
 COPY storage ./storage
 COPY web ./web
-RUN pip install . \
+# Editable: the app finds web/ and the Alembic migrations next to its sources (server/app.py, storage/db.py).
+RUN pip install -e . \
  && useradd --system --uid 10001 --home-dir /data --shell /usr/sbin/nologin demoshape \
  && mkdir -p /data && chown demoshape /data
 

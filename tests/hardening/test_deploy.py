@@ -107,6 +107,11 @@ def test_dockerfile_base_user_command_and_context() -> None:
         if ln.startswith("COPY "):
             for src in ln.split()[1:-1]:
                 assert (ROOT / src).exists(), src
+    # server/app.py serves web/ and storage/db.py finds its migrations next to the sources: an editable install
+    # from the copied tree keeps them there (a plain install would put the packages in site-packages without them)
+    assert any(re.match(r"RUN pip install (--\S+ )*-e \.", ln) for ln in lines)
+    copied = {src for ln in lines if ln.startswith("COPY ") for src in ln.split()[1:-1]}
+    assert {"web", "storage", "server", "demoshape", "pyproject.toml"} <= copied
     ignored = (ROOT / ".dockerignore").read_text().split()
     for must in (".git", ".venv", "data", ".env"):
         assert must in ignored
