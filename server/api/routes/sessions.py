@@ -4,15 +4,16 @@ from __future__ import annotations
 
 import secrets
 import time
+import unicodedata
 import uuid
 from collections import defaultdict, deque
 from typing import Literal
 
 from fastapi import APIRouter, Request
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, Field, field_validator
 
 from server.api.deps import DbDep, HubDep, SettingsDep
-from server.errors import ApiError
+from server.errors import ApiError, responses
 from server.play import SessionInfo, hash_token
 from storage import data
 
@@ -20,8 +21,16 @@ router = APIRouter(tags=["sessions"])
 
 
 class SessionIn(BaseModel):
-    player: str = Field(min_length=1, max_length=64, description="The name the player typed")
+    player: str = Field(min_length=1, max_length=64, pattern=r"^[^\x00-\x1f\x7f-\x9f]*$",
+                        description="The name the player typed (no control characters)")
     source: Literal["human", "bot"] = Field("human", description="bot for the scripted demonstrator")
+
+    @field_validator("player")
+    @classmethod
+    def _printable(cls, value: str) -> str:
+        if any(unicodedata.category(c) == "Cs" for c in value):  # a lone surrogate: no database can store it
+            raise ValueError("the name may not hold unpaired surrogates")
+        return value
 
 
 class SessionOut(BaseModel):
@@ -50,7 +59,7 @@ class _RateLimiter:
         return None
 
 
-@router.post("/sessions", status_code=201, response_model=SessionOut)
+@router.post("/sessions", status_code=201, response_model=SessionOut, responses=responses(400, 422, 429))
 def create_session(
     body: SessionIn, request: Request, db: DbDep, hub: HubDep, settings: SettingsDep
 ) -> SessionOut:
