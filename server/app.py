@@ -18,6 +18,7 @@ from starlette.routing import Match, Mount
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from server import dashboard, errors, logsafe
+from server.api.deps import StrictQuery
 from server.api.routes import demonstrations, health, jobs, sessions
 from server.jobs.embedded import EmbeddedWorker
 from server.play import Hub
@@ -95,9 +96,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.settings = settings
     errors.install(app)
     for module in (health, sessions, demonstrations, jobs):
-        app.include_router(module.router, prefix="/api", responses=errors.COMMON_RESPONSES)
+        app.include_router(module.router, prefix="/api", responses=errors.COMMON_RESPONSES,
+                           dependencies=[StrictQuery])
     app.include_router(play_router)
-    app.include_router(dashboard.api, responses=errors.COMMON_RESPONSES)
+    app.include_router(dashboard.api, responses=errors.COMMON_RESPONSES, dependencies=[StrictQuery])
     app.include_router(dashboard.router)
     app.add_middleware(_ApiGuard)
     cors = settings.cors_origin_list()

@@ -24,7 +24,9 @@ from demoshape.analysis import analyze
 from demoshape.transfer import ValueScale, maze_values
 from demoshape.value_model import LinearValueModel
 from server.api.deps import DbDep, Researcher
-from server.errors import ApiError
+from server.api.routes.demonstrations import NO_NUL
+from server.api.routes.jobs import Id
+from server.errors import ApiError, responses
 from storage import data, jobs
 from storage.models import EpisodeRecord, GameRecord, Player
 
@@ -35,7 +37,7 @@ MAX_COUNTED = 2000
 
 router = APIRouter()
 """``/dashboard/plotly.min.js``; include it before the static mount at ``/``."""
-api = APIRouter(prefix="/api", tags=["dashboard"], dependencies=[Researcher])
+api = APIRouter(prefix="/api", tags=["dashboard"], dependencies=[Researcher], responses=responses(401, 403, 404))
 """Figures and the small lists the dashboard pages need."""
 
 Figure = dict[str, Any]
@@ -46,8 +48,7 @@ Source = Literal["human", "bot"]
 def plotly_js() -> FileResponse:
     if not PLOTLY_JS.is_file():
         raise ApiError(404, "not_found", f"plotly.js is not installed with the plotly package ({PLOTLY_JS})")
-    return FileResponse(PLOTLY_JS, media_type="text/javascript",
-                        headers={"Cache-Control": "public, max-age=86400"})
+    return FileResponse(PLOTLY_JS, media_type="text/javascript", headers={"Cache-Control": "public, max-age=86400"})
 
 
 def _meta(fig: Figure, **meta: Any) -> Figure:
@@ -60,13 +61,23 @@ def _meta(fig: Figure, **meta: Any) -> Figure:
 
 @api.get("/dashboard/players", summary="Players with their episode counts (for the filters)")
 def players(db: DbDep) -> dict[str, Any]:
-    stmt = (select(Player.name, GameRecord.source, func.count(EpisodeRecord.id),
-                   func.count(EpisodeRecord.id).filter(EpisodeRecord.success))
-            .join(GameRecord, GameRecord.player_id == Player.id)
-            .join(EpisodeRecord, EpisodeRecord.game_id == GameRecord.id)
-            .group_by(Player.name, GameRecord.source).order_by(Player.name, GameRecord.source))
-    return {"items": [{"player": p, "source": s, "episodes": int(n), "successful": int(ok)}
-                      for p, s, n, ok in db.execute(stmt)]}
+    stmt = (
+        select(
+            Player.name,
+            GameRecord.source,
+            func.count(EpisodeRecord.id),
+            func.count(EpisodeRecord.id).filter(EpisodeRecord.success),
+        )
+        .join(GameRecord, GameRecord.player_id == Player.id)
+        .join(EpisodeRecord, EpisodeRecord.game_id == GameRecord.id)
+        .group_by(Player.name, GameRecord.source)
+        .order_by(Player.name, GameRecord.source)
+    )
+    return {
+        "items": [
+            {"player": p, "source": s, "episodes": int(n), "successful": int(ok)} for p, s, n, ok in db.execute(stmt)
+        ]
+    }
 
 
 @api.get("/dashboard/mazes", summary="The shipped maze layouts")
@@ -74,8 +85,9 @@ def mazes() -> dict[str, Any]:
     items = []
     for name in maze_mod.SHIPPED:
         m = maze_mod.load(name)
-        items.append({"name": name, "rows": m.rows, "cols": m.cols, "optimal_return": m.optimal_return(),
-                      "layout": m.to_text()})
+        items.append(
+            {"name": name, "rows": m.rows, "cols": m.cols, "optimal_return": m.optimal_return(), "layout": m.to_text()}
+        )
     return {"items": items}
 
 
@@ -83,10 +95,12 @@ def mazes() -> dict[str, Any]:
 
 
 @api.get("/figures/overview/success", summary="Success rate of the episodes over time")
-def success_over_time(db: DbDep, bins: Annotated[int, Query(ge=1, le=200)] = 24,
-                      source: Source | None = None) -> Figure:
+def success_over_time(
+    db: DbDep, bins: Annotated[int, Query(ge=1, le=200)] = 24, source: Source | None = None
+) -> Figure:
     stmt = select(EpisodeRecord.created_at, EpisodeRecord.success).join(
-        GameRecord, EpisodeRecord.game_id == GameRecord.id)
+        GameRecord, EpisodeRecord.game_id == GameRecord.id
+    )
     if source is not None:
         stmt = stmt.where(GameRecord.source == source)
     rows = db.execute(stmt).all()
@@ -99,26 +113,40 @@ def _demo_filter(player: str | None, source: Source | None, success: bool | None
 
 
 @api.get("/figures/demonstrations/trajectories", summary="Fig. 4: the latest matching demonstrations")
-def trajectories(db: DbDep, player: Annotated[str | None, Query(max_length=64)] = None,
-                 source: Source | None = None, success: bool | None = None,
-                 limit: Annotated[int, Query(ge=1, le=MAX_TRAJECTORIES)] = 30) -> Figure:
+def trajectories(
+    db: DbDep,
+    player: Annotated[str | None, Query(max_length=64, pattern=NO_NUL)] = None,
+    source: Source | None = None,
+    success: bool | None = None,
+    limit: Annotated[int, Query(ge=1, le=MAX_TRAJECTORIES)] = 30,
+) -> Figure:
     f = _demo_filter(player, source, success)
     total = data.count_demonstrations(db, f)
     rows = data.list_demonstrations(db, f, limit=limit, offset=max(0, total - limit))
     demos = []
     for e, g, _player in rows:
         arrays = data.arrays_of(e)
-        demos.append({"episode_id": data.episode_id(g.id, e.index), "dx": arrays["dx"], "dy": arrays["dy"],
-                      "flap": arrays["flap"]})
+        demos.append(
+            {
+                "episode_id": data.episode_id(g.id, e.index),
+                "dx": arrays["dx"],
+                "dy": arrays["dy"],
+                "flap": arrays["flap"],
+            }
+        )
     fig = figures.trajectories(demos, limit=limit)
     return _meta(figures.to_json(fig), matching=total, shown=len(demos))
 
 
 @api.get("/figures/demonstrations/counts", summary="Fig. 5 computed now over the matching successful episodes")
-def counts(db: DbDep, player: Annotated[str | None, Query(max_length=64)] = None, source: Source | None = None,
-           radius: Annotated[float, Query(ge=0, le=50)] = 2.0,
-           cap: Annotated[int, Query(ge=1, le=MAX_COUNTED)] = 200,
-           beacon_seed: Annotated[int, Query(ge=0, le=2**31)] = 0) -> Figure:
+def counts(
+    db: DbDep,
+    player: Annotated[str | None, Query(max_length=64, pattern=NO_NUL)] = None,
+    source: Source | None = None,
+    radius: Annotated[float, Query(ge=0, le=50)] = 2.0,
+    cap: Annotated[int, Query(ge=1, le=MAX_COUNTED)] = 200,
+    beacon_seed: Annotated[int, Query(ge=0, le=2**31)] = 0,
+) -> Figure:
     f = _demo_filter(player, source, True)
     ids = data.episode_ids_matching(db, f)
     if not ids:
@@ -126,8 +154,14 @@ def counts(db: DbDep, player: Annotated[str | None, Query(max_length=64)] = None
     used = ids[-cap:]
     result = analyze(data.demonstrations_by_ids(db, used), radius, beacon_seed=beacon_seed)
     fig = figures.visit_counts(result.to_dict())
-    return _meta(figures.to_json(fig), matching=len(ids), counted=result.demos, radius=radius,
-                 coefficients=result.model.coefficients.tolist(), r2=result.model.r2)
+    return _meta(
+        figures.to_json(fig),
+        matching=len(ids),
+        counted=result.demos,
+        radius=radius,
+        coefficients=result.model.coefficients.tolist(),
+        r2=result.model.r2,
+    )
 
 
 # --- analyses -----------------------------------------------------------------------------------------------
@@ -153,34 +187,47 @@ def _radius(result: dict[str, Any], radius: float | None) -> dict[str, Any]:
 
 
 @api.get("/figures/analysis/{analysis_id}/fit", summary="L's coefficients and R^2 per radius")
-def analysis_fit(analysis_id: str, db: DbDep) -> Figure:
+def analysis_fit(analysis_id: Id, db: DbDep) -> Figure:
     return figures.to_json(figures.model_fit(_analysis_result(db, analysis_id)["radii"]))
 
 
 @api.get("/figures/analysis/{analysis_id}/counts", summary="Fig. 5: the analysis's visit counts for a radius")
-def analysis_counts(analysis_id: str, db: DbDep, radius: Annotated[float | None, Query(ge=0)] = None) -> Figure:
+def analysis_counts(analysis_id: Id, db: DbDep, radius: Annotated[float | None, Query(ge=0)] = None) -> Figure:
     return figures.to_json(figures.visit_counts(_radius(_analysis_result(db, analysis_id), radius)))
 
 
 def _maze_doc(m: maze_mod.Maze) -> dict[str, Any]:
-    return {"name": m.name, "rows": m.rows, "cols": m.cols, "layout": list(m.grid), "start": list(m.start),
-            "goal": list(m.goal), "beacons": m.agent_space.to_list()}
+    return {
+        "name": m.name,
+        "rows": m.rows,
+        "cols": m.cols,
+        "layout": list(m.grid),
+        "start": list(m.start),
+        "goal": list(m.goal),
+        "beacons": m.agent_space.to_list(),
+    }
 
 
 @api.get("/figures/analysis/{analysis_id}/values", summary="The value V that L predicts over a shipped maze")
-def analysis_values(analysis_id: str, db: DbDep, radius: Annotated[float | None, Query(ge=0)] = None,
-                    maze: Annotated[str, Query(max_length=64)] = "fig3",
-                    scale: Annotated[float, Query(ge=-1e6, le=1e6)] = 1.0,
-                    offset: Annotated[float, Query(ge=-1e6, le=1e6)] = 0.0) -> Figure:
+def analysis_values(
+    analysis_id: Id,
+    db: DbDep,
+    radius: Annotated[float | None, Query(ge=0)] = None,
+    maze: Annotated[str, Query(max_length=64, pattern=NO_NUL)] = "fig3",
+    scale: Annotated[float, Query(ge=-1e6, le=1e6)] = 1.0,
+    offset: Annotated[float, Query(ge=-1e6, le=1e6)] = 0.0,
+) -> Figure:
     a = _radius(_analysis_result(db, analysis_id), radius)
     if maze not in maze_mod.SHIPPED:
         raise ApiError(404, "not_found", f"no shipped maze {maze!r}; expected one of {', '.join(maze_mod.SHIPPED)}")
     m = maze_mod.load(maze)
     model = LinearValueModel(np.asarray(a["coefficients"], dtype=float), float(a["r2"]))
     values = maze_values(m, model, ValueScale(scale=scale, offset=offset))
-    fig = figures.maze_value_map(_maze_doc(m), values.tolist(),
-                                 f"V from L (r = {a['radius']:g}) over {maze}, scaled to [{offset:g}, "
-                                 f"{offset + scale:g}]")
+    fig = figures.maze_value_map(
+        _maze_doc(m),
+        values.tolist(),
+        f"V from L (r = {a['radius']:g}) over {maze}, scaled to [{offset:g}, {offset + scale:g}]",
+    )
     return _meta(figures.to_json(fig), maze=maze, radius=a["radius"])
 
 
@@ -222,7 +269,7 @@ What = Literal["return", "steps"]
 
 
 @api.get("/dashboard/runs/{run_id}/summary", summary="A run's conditions in a few numbers, for the live views")
-def run_summary(run_id: str, db: DbDep) -> dict[str, Any]:
+def run_summary(run_id: Id, db: DbDep) -> dict[str, Any]:
     row = _run_row(db, run_id)
     results = row.result
     if results is None:
@@ -231,41 +278,66 @@ def run_summary(run_id: str, db: DbDep) -> dict[str, Any]:
     conditions = []
     for c in results["conditions"]:
         m = c["mean_return"]
-        conditions.append({
-            "name": c["name"], "kind": c["kind"], "demos": c["demos"], "radius": c["radius"], "runs": c["runs"],
-            "episodes": len(m), "first": m[0] if m else None, "last": m[-1] if m else None,
-            "total_return": c["total_return"]["mean"], "settle_episode": c["settle_episode"],
-            "greedy_optimal": sum(1 for g in c["greedy_return"] if g is not None and g == optimal),
-            "better": len((c.get("vs_none") or {}).get("better", [])),
-            "worse": len((c.get("vs_none") or {}).get("worse", [])),
-            "has_initial_value": c.get("initial_value") is not None,
-        })
+        conditions.append(
+            {
+                "name": c["name"],
+                "kind": c["kind"],
+                "demos": c["demos"],
+                "radius": c["radius"],
+                "runs": c["runs"],
+                "episodes": len(m),
+                "first": m[0] if m else None,
+                "last": m[-1] if m else None,
+                "total_return": c["total_return"]["mean"],
+                "settle_episode": c["settle_episode"],
+                "greedy_optimal": sum(1 for g in c["greedy_return"] if g is not None and g == optimal),
+                "better": len((c.get("vs_none") or {}).get("better", [])),
+                "worse": len((c.get("vs_none") or {}).get("worse", [])),
+                "has_initial_value": c.get("initial_value") is not None,
+            }
+        )
     maze = {k: results["maze"][k] for k in ("name", "rows", "cols", "optimal_return", "layout")}
-    return {"id": row.id, "name": row.name, "has_results": True, "partial": bool(results.get("partial")),
-            "conditions": conditions, "maze": maze, "config": results["config"],
-            "demonstrations": {k: v for k, v in results["demonstrations"].items() if k != "episode_ids"},
-            "analyses": results["analyses"], "timing": results["timing"]}
+    return {
+        "id": row.id,
+        "name": row.name,
+        "has_results": True,
+        "partial": bool(results.get("partial")),
+        "conditions": conditions,
+        "maze": maze,
+        "config": results["config"],
+        "demonstrations": {k: v for k, v in results["demonstrations"].items() if k != "episode_ids"},
+        "analyses": results["analyses"],
+        "timing": results["timing"],
+    }
 
 
 @api.get("/figures/run/{run_id}/curves", summary="Figs. 6/7: learning curves (or steps) per condition")
-def run_curves(run_id: str, db: DbDep, conditions: Conditions = None, log: bool = True,
-               what: What = "return") -> Figure:
+def run_curves(run_id: Id, db: DbDep, conditions: Conditions = None, log: bool = True, what: What = "return") -> Figure:
     results = _run_results(db, run_id)
     title = "Steps per episode" if what == "steps" else "Learning curves"
     fig = figures.learning_curves(results, _names(results, conditions), title, log=log, what=what)
-    return _meta(figures.to_json(fig), partial=bool(results.get("partial")),
-                 conditions=[c["name"] for c in results["conditions"]])
+    return _meta(
+        figures.to_json(fig),
+        partial=bool(results.get("partial")),
+        conditions=[c["name"] for c in results["conditions"]],
+    )
 
 
 @api.get("/figures/run/{run_id}/policy", summary="Fig. 3: the greedy policy of a condition as arrows")
-def run_policy(run_id: str, db: DbDep, condition: Annotated[str | None, Query(max_length=200)] = None) -> Figure:
+def run_policy(
+    run_id: Id, db: DbDep, condition: Annotated[str | None, Query(max_length=200, pattern=NO_NUL)] = None
+) -> Figure:
     results = _run_results(db, run_id)
     return figures.to_json(figures.maze_policy(results, _condition(results, condition)))
 
 
 @api.get("/figures/run/{run_id}/values", summary="A condition's learnt max Q, or the V it started from")
-def run_values(run_id: str, db: DbDep, condition: Annotated[str | None, Query(max_length=200)] = None,
-               which: Literal["state_value", "initial_value"] = "state_value") -> Figure:
+def run_values(
+    run_id: Id,
+    db: DbDep,
+    condition: Annotated[str | None, Query(max_length=200, pattern=NO_NUL)] = None,
+    which: Literal["state_value", "initial_value"] = "state_value",
+) -> Figure:
     results = _run_results(db, run_id)
     name = _condition(results, condition)
     cond = next(c for c in results["conditions"] if c["name"] == name)
@@ -278,8 +350,13 @@ def run_values(run_id: str, db: DbDep, condition: Annotated[str | None, Query(ma
 
 
 @api.get("/figures/compare", summary="Two or more runs' learning curves overlaid")
-def compare(db: DbDep, runs: Annotated[list[str], Query(alias="run", min_length=1, max_length=8)],
-            conditions: Conditions = None, log: bool = True, what: What = "return") -> Figure:
+def compare(
+    db: DbDep,
+    runs: Annotated[list[str], Query(alias="run", min_length=1, max_length=8)],
+    conditions: Conditions = None,
+    log: bool = True,
+    what: What = "return",
+) -> Figure:
     picked = []
     for run_id in dict.fromkeys(runs):
         row = _run_row(db, run_id)

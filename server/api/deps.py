@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import secrets
 from collections.abc import Iterator
-from typing import Annotated
+from typing import Annotated, Any
 
 from fastapi import Depends, Request
 from fastapi.security import HTTPBearer
@@ -52,3 +52,28 @@ DbDep = Annotated[Session, Depends(get_db)]
 HubDep = Annotated[Hub, Depends(get_hub)]
 SettingsDep = Annotated[Settings, Depends(get_settings)]
 Researcher = Depends(require_researcher)
+
+
+def _query_names(dependant: Any) -> set[str]:
+    names = {p.alias for p in dependant.query_params}
+    for sub in dependant.dependencies:
+        names |= _query_names(sub)
+    return names
+
+
+def reject_unknown_query(request: Request) -> None:
+    """A query parameter the route does not declare is an error, not silently ignored: a misspelt filter
+    (``?sucess=true``) would otherwise return everything, and the OpenAPI schema promises no others."""
+    route = request.scope.get("route")
+    dependant = getattr(route, "dependant", None)
+    if dependant is None:
+        return
+    known = _query_names(dependant)
+    unknown = sorted({k for k in request.query_params if k not in known})
+    if unknown:
+        shown = ", ".join(repr(k[:40]) for k in unknown[:5])
+        raise ApiError(422, "unknown_parameter", f"unknown query parameter {shown}; "
+                       f"this operation takes {', '.join(sorted(known)) or 'none'}")
+
+
+StrictQuery = Depends(reject_unknown_query)

@@ -13,7 +13,8 @@ from typing import Any
 
 import schemathesis
 from hypothesis import HealthCheck, settings
-from schemathesis.specs.openapi.checks import positive_data_acceptance
+from schemathesis.core.parameters import ParameterLocation
+from schemathesis.specs.openapi.checks import negative_data_rejection, positive_data_acceptance
 
 from server.app import create_app
 from server.settings import Settings
@@ -31,10 +32,22 @@ def _ndjson(_ctx: Any, value: Any) -> bytes:
     return value.encode() if isinstance(value, str) else (json.dumps(value) + "\n").encode()
 
 
-def _excluded(case: Any) -> list[Any]:
-    # Any string is a schema-valid import body, but only valid JSON Lines demonstrations are accepted: the
-    # schema cannot say so, so a rejected "valid" body is no failure (a 5xx or a bad response still is).
-    return [positive_data_acceptance] if case.path == "/api/demonstrations/import" else []
+STATEFUL = {"/api/demonstrations/import", "/api/analyses", "/api/runs"}
+"""Operations whose acceptance the schema cannot express: any string is a schema-valid import body or maze
+layout, but only valid demonstrations or layouts are accepted; an analysis needs stored demonstrations to match
+its filter, a run an analysis with enough of them. A rejected "valid" request there is no failure (a 5xx or an
+undocumented response still is)."""
+
+
+def _excluded(case: Any, with_token: bool = False) -> list[Any]:
+    out = [positive_data_acceptance] if case.path in STATEFUL else []
+    if with_token and case.meta is not None:
+        # a case made invalid only in its headers (a missing or wrong Authorization) is made valid again by the
+        # token this test sends: its acceptance is right; the run without the token checks those cases
+        negative = {loc for loc, info in case.meta.components.items() if info.mode.is_negative}
+        if negative and negative <= {ParameterLocation.HEADER}:
+            out.append(negative_data_rejection)
+    return out
 
 
 FUZZ = settings(max_examples=EXAMPLES, deadline=None, suppress_health_check=list(HealthCheck))
@@ -44,7 +57,7 @@ FUZZ = settings(max_examples=EXAMPLES, deadline=None, suppress_health_check=list
 @FUZZ
 def test_every_operation_with_the_researcher_token(case: Any, live: LiveServer) -> None:
     CALLS["with token"] += 1
-    case.call_and_validate(base_url=live.url, headers=live.researcher(), excluded_checks=_excluded(case),
+    case.call_and_validate(base_url=live.url, headers=live.researcher(), excluded_checks=_excluded(case, True),
                            timeout=30)
 
 
