@@ -76,7 +76,7 @@ def _worker(args: argparse.Namespace) -> int:
 
         asyncio.set_event_loop_policy(uvloop.EventLoopPolicy())
     load = asyncio.run(run_load(args.server, args.bots, args.seconds + WARMUP_SECONDS, 0.0, WARMUP_SECONDS,
-                                ramp=RAMP_SECONDS, seed=args.seed, player=args.player))
+                                ramp=RAMP_SECONDS, seed=args.seed, player=args.player, rates_after_warmup=False))
     good = load["good"]
     json.dump(
         {

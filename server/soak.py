@@ -107,6 +107,8 @@ class Bot:
         self.pending: set[str] = set()
         self.acks_done: asyncio.Future[None] | None = None
         self.stopping = False
+        self.rates_from = steady
+        """Games that started before this do not count for the tick rate (the soak: the warm-up)."""
 
     # --- messages ---------------------------------------------------------------------------------------
 
@@ -146,7 +148,7 @@ class Bot:
                 eid = f"{msg['game_id']}:{msg['episodes'] - 1}"
                 self.tally.finished.add(eid)
                 self.pending.add(eid)
-            if self.ticks >= 60 and self.last > self.first and self.first >= self.steady:
+            if self.ticks >= 60 and self.last > self.first and self.first >= self.rates_from:
                 self.tally.rates.append((self.ticks - 1) / (self.last - self.first))
             if self.over is not None and not self.over.done():
                 self.over.set_result(msg["reason"])
@@ -278,8 +280,10 @@ def rss_kib(pid: int) -> int | None:
 
 async def run_load(url: str, players: int, seconds: float, misbehaving: float, warmup: float,
                    ramp: float = 2.0, seed: int = 0, pid: int | None = None,
-                   sample_every: float = 5.0, player: str | None = None) -> dict[str, Any]:
-    """``players`` bots for ``seconds`` (the connections ramped over ``ramp``); returns the raw tallies."""
+                   sample_every: float = 5.0, player: str | None = None,
+                   rates_after_warmup: bool = True) -> dict[str, Any]:
+    """``players`` bots for ``seconds`` (the connections ramped over ``ramp``); returns the raw tallies. The tick
+    rate counts games that started after the warm-up, or every game (``rates_after_warmup=False``)."""
     async with httpx.AsyncClient(base_url=url, timeout=60) as client:
         player = player or f"soak-{uuid.uuid4().hex[:8]}"
         r = await client.post("/api/sessions", json={"player": player, "source": "bot"})
@@ -297,6 +301,9 @@ async def run_load(url: str, players: int, seconds: float, misbehaving: float, w
         is_bad = i < n_bad
         bots.append(Bot(play_url, bad if is_bad else good, seed * 1_000_003 + i, deadline, steady,
                         random.Random(seed * 7919 + i) if is_bad else None))
+    if not rates_after_warmup:
+        for b in bots:
+            b.rates_from = 0.0
     samples: list[tuple[float, int]] = []
 
     async def sample() -> None:
