@@ -16,6 +16,7 @@ import numpy as np
 import plotly
 from fastapi import APIRouter, Query
 from fastapi.responses import FileResponse
+from pydantic import StringConstraints
 from sqlalchemy import func, select
 
 from demoshape import figures
@@ -264,7 +265,8 @@ def _condition(results: dict[str, Any], condition: str | None) -> str:
     return condition
 
 
-Conditions = Annotated[list[str] | None, Query(alias="condition", max_length=20)]
+Name = Annotated[str, StringConstraints(pattern=NO_NUL, max_length=200)]
+Conditions = Annotated[list[Name] | None, Query(alias="condition", max_length=20)]
 What = Literal["return", "steps"]
 
 
@@ -352,7 +354,7 @@ def run_values(
 @api.get("/figures/compare", summary="Two or more runs' learning curves overlaid")
 def compare(
     db: DbDep,
-    runs: Annotated[list[str], Query(alias="run", min_length=1, max_length=8)],
+    runs: Annotated[list[Name], Query(alias="run", min_length=1, max_length=8)],
     conditions: Conditions = None,
     log: bool = True,
     what: What = "return",

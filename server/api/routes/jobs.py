@@ -159,7 +159,7 @@ IdempotencyKey = Annotated[str | None, Header(alias="Idempotency-Key", max_lengt
     status_code=202,
     responses={
         200: {"description": "the job an earlier request with this Idempotency-Key made"},
-        **responses(401, 403, 409, 422),
+        **responses(400, 401, 403, 409, 422),
     },
     summary="Count visits and fit L for some demonstrations, as a job",
 )
@@ -265,7 +265,7 @@ def _run_config(body: RunIn, db: DbDep) -> tuple[StudyConfig, list[str] | None]:
     status_code=202,
     responses={
         200: {"description": "the job an earlier request with this Idempotency-Key made"},
-        **responses(401, 403, 404, 409, 422),
+        **responses(400, 401, 403, 404, 409, 422),
     },
     summary="Q-learning in a maze for several conditions, as a job",
 )
