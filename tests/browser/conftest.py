@@ -9,7 +9,7 @@ from typing import Any
 
 import pytest
 
-from tests.browser.live_server import LiveServer
+from tests.support.live import LiveServer
 
 CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = [
@@ -44,7 +44,9 @@ def browser_context_args(browser_context_args: dict[str, Any]) -> dict[str, Any]
 def live_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[LiveServer]:
     server = LiveServer(
         tmp_path_factory.mktemp("server"),
-        env={"DEMOSHAPE_PAUSE_TIMEOUT": str(PAUSE_TIMEOUT), "DEMOSHAPE_SESSIONS_PER_MINUTE": "1000"},
+        env={"DEMOSHAPE_PAUSE_TIMEOUT": str(PAUSE_TIMEOUT), "DEMOSHAPE_SESSIONS_PER_MINUTE": "1000",
+             "DEMOSHAPE_EMBEDDED_WORKER": "false"},
+        fast=False,
     ).start()
     try:
         yield server

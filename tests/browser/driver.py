@@ -15,7 +15,7 @@ import numpy as np
 from playwright.sync_api import Page
 
 from demoshape.flappy import TRAJECTORY_FIELDS, Physics, replay
-from tests.browser.live_server import LiveServer
+from tests.support.live import LiveServer
 
 HOOK = "window.demoshape"
 

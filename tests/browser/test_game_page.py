@@ -23,7 +23,7 @@ from tests.browser.driver import (
     verify_all,
     wait_phase,
 )
-from tests.browser.live_server import LiveServer
+from tests.support.live import LiveServer
 
 MASH_AT_CRASH = """() => new Promise(resolve => {
   const giveUp = performance.now() + 15000;

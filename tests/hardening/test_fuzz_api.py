@@ -13,6 +13,7 @@ from typing import Any
 
 import schemathesis
 from hypothesis import HealthCheck, settings
+from jsonschema import Draft202012Validator
 from schemathesis.core.parameters import ParameterLocation
 from schemathesis.specs.openapi.checks import negative_data_rejection, positive_data_acceptance
 
@@ -39,12 +40,24 @@ its filter, a run an analysis with enough of them. A rejected "valid" request th
 undocumented response still is)."""
 
 
+def _query_is_valid(case: Any) -> bool:
+    """Whether the query schemathesis will send is valid after all: its component flags overestimate negation
+    (a location is marked negative when the engine tried to negate it and fell back to a valid value)."""
+    declared = {p["name"]: p for p in case.operation.definition.raw.get("parameters", []) if p["in"] == "query"}
+    sent = {k: v for k, v in (case.query or {}).items() if v is not None}
+    if not set(sent) <= set(declared) or any(p.get("required") and n not in sent for n, p in declared.items()):
+        return False
+    return all(Draft202012Validator(declared[k].get("schema", {})).is_valid(v) for k, v in sent.items())
+
+
 def _excluded(case: Any, with_token: bool = False) -> list[Any]:
     out = [positive_data_acceptance] if case.path in STATEFUL else []
     if with_token and case.meta is not None:
         # a case made invalid only in its headers (a missing or wrong Authorization) is made valid again by the
         # token this test sends: its acceptance is right; the run without the token checks those cases
         negative = {loc for loc, info in case.meta.components.items() if info.mode.is_negative}
+        if ParameterLocation.QUERY in negative and _query_is_valid(case):
+            negative.discard(ParameterLocation.QUERY)
         if negative and negative <= {ParameterLocation.HEADER}:
             out.append(negative_data_rejection)
     return out

@@ -187,7 +187,9 @@ def test_idempotency_keys_validation_and_tokens(tmp_path: Path) -> None:
                     r = c.request(method, path, json=RUN if method == "post" else None, headers=headers)
                     assert r.status_code in (401, 403), (method, path, r.status_code)
                     assert r.json()["error"]["code"] in ("missing_token", "invalid_token")
-            assert c.get(f"/api/jobs/{'x' * 300}", headers=live.researcher()).status_code == 404
+            assert c.get(f"/api/jobs/{'x' * 100}", headers=live.researcher()).status_code == 404
+            too_long = c.get(f"/api/jobs/{'x' * 300}", headers=live.researcher())
+            assert too_long.status_code == 422 and too_long.json()["error"]["code"] == "invalid_request"
     finally:
         live.stop()
 

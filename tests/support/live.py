@@ -34,12 +34,17 @@ def _kill_leftovers() -> None:
 
 
 class LiveServer:
+    """``demoshape serve`` with its own researcher token and database (SQLite in ``data_dir`` by default).
+
+    ``fast`` (the default) applies :data:`FAST`; the browser tests play at the real 30 Hz without it.
+    """
+
     def __init__(self, data_dir: Path, database: str | None = None,
-                 env: dict[str, str] | None = None) -> None:
+                 env: dict[str, str] | None = None, fast: bool = True) -> None:
         self.data_dir = data_dir
-        self.database = database
+        self.database = database or f"sqlite:///{data_dir / 'demoshape.sqlite3'}"
         self.token = uuid.uuid4().hex
-        self.env = {"DEMOSHAPE_RESEARCHER_TOKEN": self.token, **FAST, **(env or {})}
+        self.env = {"DEMOSHAPE_RESEARCHER_TOKEN": self.token, **(FAST if fast else {}), **(env or {})}
         self.port = free_port()
         self.url = f"http://127.0.0.1:{self.port}"
         self.ws_url = f"ws://127.0.0.1:{self.port}/api/play"
@@ -69,6 +74,12 @@ class LiveServer:
 
     def wait(self) -> None:
         wait_healthy(self.url, self.proc)
+
+    def get(self, path: str, **params: Any) -> Any:
+        """GET without a token; the JSON body of a 2xx answer."""
+        r = httpx.get(f"{self.url}{path}", params=params, timeout=10.0)
+        r.raise_for_status()
+        return r.json()
 
     def client(self) -> httpx.Client:
         return httpx.Client(base_url=self.url, timeout=30)

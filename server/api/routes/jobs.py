@@ -42,7 +42,7 @@ class DemoFilterIn(BaseModel):
     success: bool | None = Field(True, description="analyses count successful episodes: the default")
     since: datetime | None = None
     until: datetime | None = None
-    min_length: int | None = Field(None, ge=0)
+    min_length: int | None = Field(None, ge=0, le=MAX_INT)
 
 
 class AnalysisIn(BaseModel):
