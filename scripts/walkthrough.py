@@ -33,7 +33,7 @@ def _free_port() -> int:
         return int(s.getsockname()[1])
 
 
-def _http(method: str, url: str, body: Any = None, token: bool = True) -> Any:
+def _http(method: str, url: str, body: Any = None, token: bool = True, raw: bool = False) -> Any:
     data = None if body is None else json.dumps(body).encode()
     req = urllib.request.Request(url, data=data, method=method)
     if data is not None:
@@ -41,8 +41,8 @@ def _http(method: str, url: str, body: Any = None, token: bool = True) -> Any:
     if token:
         req.add_header("Authorization", f"Bearer {TOKEN}")
     with urllib.request.urlopen(req, timeout=60) as r:
-        raw = r.read()
-    return json.loads(raw) if raw[:1] in (b"{", b"[") else raw.decode()
+        answer = r.read()
+    return answer.decode() if raw else json.loads(answer)
 
 
 class Server:
@@ -141,11 +141,11 @@ def main() -> int:
     try:
         t = time.monotonic()
         bot = subprocess.run([str(BIN / "demoshape"), "bot", "--server", server.url, "--games", str(args.games),
-                              "--json"], check=True, capture_output=True, text=True)
+                              "--concurrency", "10", "--json"], check=True, capture_output=True, text=True)
         summary["bot"] = {"wall_s": round(time.monotonic() - t, 1), **json.loads(bot.stdout)}
         listed = _http("GET", f"{server.url}/api/demonstrations?success=true&limit=1", token=False)
         summary["listed_successful"] = listed["total"]
-        export = _http("GET", f"{server.url}/api/demonstrations/export.jsonl?success=true", token=False)
+        export = _http("GET", f"{server.url}/api/demonstrations/export.jsonl?success=true", token=False, raw=True)
         demos_file = out / "export.jsonl"
         demos_file.write_text(export)
         summary["exported_lines"] = len(export.splitlines())
@@ -159,7 +159,8 @@ def main() -> int:
         summary["analysis"] = {"wall_s": round(time.monotonic() - t, 1), "status": job["status"],
                                "demonstrations": len(analysis["params"]["episode_ids"]),
                                "r2": {r: a["r2"] for r, a in analysis["result"]["radii"].items()}}
-        body = {"maze": "fig3", "analysis_id": analysis["id"], "runs": args.runs, "episodes": args.episodes,
+        body = {"maze": "fig3", "analysis_id": analysis["id"], "demos": [5, 20, 100], "runs": args.runs,
+                "episodes": args.episodes,
                 "seed": args.seed}
         local, summary["run_local"] = _run_job(server, body)
     finally:
@@ -182,7 +183,7 @@ def main() -> int:
     t = time.monotonic()
     subprocess.run([str(BIN / "demoshape"), "reproduce", "--demos-file", str(demos_file), "--runs", str(args.runs),
                     "--episodes", str(args.episodes), "--seed", str(args.seed), "--out", str(out / "reproduce"),
-                    "--quiet"], check=True)
+                    "--quiet"], check=True, capture_output=True)
     summary["reproduce_wall_s"] = round(time.monotonic() - t, 1)
     cli = json.loads((out / "reproduce" / "results.json").read_text())
     summary["local_equals_reproduce"] = _same(local, cli) and local["config"] == cli["config"]
