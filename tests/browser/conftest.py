@@ -36,8 +36,11 @@ def browser_type_launch_args(browser_type_launch_args: dict[str, Any]) -> dict[s
 
 
 @pytest.fixture(scope="session")
-def browser_context_args(browser_context_args: dict[str, Any]) -> dict[str, Any]:
-    return {**browser_context_args, "viewport": {"width": 960, "height": 720}, "device_scale_factor": 2}
+def browser_context_args(browser_context_args: dict[str, Any], live_server: LiveServer) -> dict[str, Any]:
+    """``base_url`` set here: pytest-playwright's own arguments are cached once per session, whichever test
+    directory asked first (the dashboards' tests use another server)."""
+    return {**browser_context_args, "viewport": {"width": 960, "height": 720}, "device_scale_factor": 2,
+            "base_url": live_server.url}
 
 
 @pytest.fixture(scope="session")

@@ -61,9 +61,11 @@ def browser_type_launch_args(browser_type_launch_args: dict[str, Any]) -> dict[s
 
 
 @pytest.fixture(scope="session")
-def browser_context_args(browser_context_args: dict[str, Any]) -> dict[str, Any]:
-    """A laptop screen."""
-    return {**browser_context_args, "viewport": {"width": 1366, "height": 900}, "accept_downloads": True}
+def browser_context_args(browser_context_args: dict[str, Any], dash_server: LiveServer) -> dict[str, Any]:
+    """A laptop screen, and this server: pytest-playwright caches its own arguments (and the ``base_url`` in them)
+    once per session, so after the game page's tests they would point the page at that other server."""
+    return {**browser_context_args, "viewport": {"width": 1366, "height": 900}, "accept_downloads": True,
+            "base_url": dash_server.url}
 
 
 @pytest.fixture(scope="session")

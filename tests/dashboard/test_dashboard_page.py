@@ -49,7 +49,7 @@ def test_token_forms_progress_curves_and_compare(page: Page, dash_server: LiveSe
     expect(page.locator("#auth-banner")).to_contain_text("did not accept")
     page.fill("#token", dash_server.token)
     page.click("form.token button")
-    expect(page.locator("#auth-banner")).to_be_hidden(timeout=20_000)  # a machine busy with the worker is slow
+    expect(page.locator("#auth-banner")).to_be_hidden()
     page.wait_for_function("document.querySelector('#fig-success-over-time').data?.length > 0")
 
     # an analysis from the form, followed to the end

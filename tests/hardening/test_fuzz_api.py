@@ -7,9 +7,12 @@ response may be a 5xx, and researcher operations must refuse the request without
 
 from __future__ import annotations
 
+import contextlib
 import json
+import re
 from collections import Counter
 from typing import Any
+from urllib.parse import parse_qsl, urlsplit
 
 import schemathesis
 from hypothesis import HealthCheck, settings
@@ -40,23 +43,40 @@ its filter, a run an analysis with enough of them. A rejected "valid" request th
 undocumented response still is)."""
 
 
-def _query_is_valid(case: Any) -> bool:
-    """Whether the query schemathesis will send is valid after all: its component flags overestimate negation
-    (a location is marked negative when the engine tried to negate it and fell back to a valid value)."""
+def _as_received(text: str) -> list[Any]:
+    """What a query string value can mean to the server: the text, or the number or boolean it spells."""
+    out: list[Any] = [text]
+    if re.fullmatch(r"[+-]?\d+", text):
+        out.append(int(text))
+    with contextlib.suppress(ValueError):
+        out.append(float(text))
+    if text.lower() in ("true", "false", "1", "0", "yes", "no", "on", "off"):
+        out.append(text.lower() in ("true", "1", "yes", "on"))
+    return out
+
+
+def _sent_query_is_valid(case: Any, url: str) -> bool:
+    """Whether the query that went over the wire is valid after all. Schemathesis marks a location negative when
+    it tried to negate it, even where the value it sends serialises to a valid one (an empty list as ``player=``,
+    an extra property with no name): judge what was sent, not what was meant."""
     declared = {p["name"]: p for p in case.operation.definition.raw.get("parameters", []) if p["in"] == "query"}
-    sent = {k: v for k, v in (case.query or {}).items() if v is not None}
-    if not set(sent) <= set(declared) or any(p.get("required") and n not in sent for n, p in declared.items()):
+    sent = parse_qsl(urlsplit(url).query, keep_blank_values=True)
+    names = [k for k, _ in sent]
+    if not set(names) <= set(declared) or len(names) != len(set(names)):
         return False
-    return all(Draft202012Validator(declared[k].get("schema", {})).is_valid(v) for k, v in sent.items())
+    if any(p.get("required") and n not in names for n, p in declared.items()):
+        return False
+    return all(any(Draft202012Validator(declared[k].get("schema", {})).is_valid(v) for v in _as_received(text))
+               for k, text in sent)
 
 
-def _excluded(case: Any, with_token: bool = False) -> list[Any]:
+def _excluded(case: Any, sent_url: str | None = None) -> list[Any]:
     out = [positive_data_acceptance] if case.path in STATEFUL else []
-    if with_token and case.meta is not None:
+    if sent_url is not None and case.meta is not None:
         # a case made invalid only in its headers (a missing or wrong Authorization) is made valid again by the
         # token this test sends: its acceptance is right; the run without the token checks those cases
         negative = {loc for loc, info in case.meta.components.items() if info.mode.is_negative}
-        if ParameterLocation.QUERY in negative and _query_is_valid(case):
+        if ParameterLocation.QUERY in negative and _sent_query_is_valid(case, sent_url):
             negative.discard(ParameterLocation.QUERY)
         if negative and negative <= {ParameterLocation.HEADER}:
             out.append(negative_data_rejection)
@@ -70,8 +90,8 @@ FUZZ = settings(max_examples=EXAMPLES, deadline=None, suppress_health_check=list
 @FUZZ
 def test_every_operation_with_the_researcher_token(case: Any, live: LiveServer) -> None:
     CALLS["with token"] += 1
-    case.call_and_validate(base_url=live.url, headers=live.researcher(), excluded_checks=_excluded(case, True),
-                           timeout=30)
+    response = case.call(base_url=live.url, headers=live.researcher(), timeout=30)
+    case.validate_response(response, excluded_checks=_excluded(case, response.request.url), headers=live.researcher())
 
 
 @schema.parametrize()
