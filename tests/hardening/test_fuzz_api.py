@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import os
 import re
 from collections import Counter
 from typing import Any
@@ -83,7 +84,9 @@ def _excluded(case: Any, sent_url: str | None = None) -> list[Any]:
     return out
 
 
-FUZZ = settings(max_examples=EXAMPLES, deadline=None, suppress_health_check=list(HealthCheck))
+FUZZ = settings(max_examples=EXAMPLES, deadline=None, suppress_health_check=list(HealthCheck),
+                derandomize=not os.environ.get("DEMOSHAPE_FUZZ_RANDOM"))
+"""The same examples on every run (CI must not turn red by chance); ``DEMOSHAPE_FUZZ_RANDOM=1`` explores anew."""
 
 
 @schema.parametrize()
