@@ -26,7 +26,7 @@ from server.settings import Settings
 from tests.support.live import LiveServer
 
 EXAMPLES = 60
-"""Hypothesis examples per operation and run (12 operations x 2 auth modes x 2 backends)."""
+"""Hypothesis examples per operation and run (every operation of the schema x 2 auth modes x 2 backends)."""
 
 schema = schemathesis.openapi.from_dict(create_app(Settings()).openapi())
 CALLS: Counter[str] = Counter()
