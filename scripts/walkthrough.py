@@ -23,15 +23,16 @@ from typing import Any
 
 import httpx
 
-from server.bench import free_port, start_server
-from server.jobs.dask_local import local_cluster
+from demoshape.tools.dask_local import local_cluster
+from demoshape.tools.devserver import free_port, start_server
 
 BIN = Path(sys.executable).parent
 TOKEN = "walkthrough-researcher-token"
 
 
 class Server:
-    """``demoshape serve`` with its embedded worker (:func:`server.bench.start_server`) and an API client."""
+    """``demoshape serve`` with its embedded worker (:func:`demoshape.tools.devserver.start_server`) and an API
+    client."""
 
     def __init__(self, data: Path, env: dict[str, str]) -> None:
         data.mkdir(parents=True, exist_ok=True)

@@ -8,6 +8,7 @@ import secrets
 import sys
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
+from importlib import resources
 from pathlib import Path
 
 from fastapi import FastAPI
@@ -17,19 +18,20 @@ from fastapi.staticfiles import StaticFiles
 from starlette.routing import Match, Mount
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
-from server import dashboard, errors, logsafe
-from server.api.deps import StrictQuery
-from server.api.routes import demonstrations, health, jobs, sessions
-from server.jobs.embedded import EmbeddedWorker
-from server.play import Hub
-from server.play import router as play_router
-from server.settings import Settings
-from storage import data
-from storage.db import make_engine, make_sessionmaker, upgrade
+from demoshape.server import dashboard, errors, logsafe
+from demoshape.server.api.deps import StrictQuery
+from demoshape.server.api.routes import demonstrations, health, jobs, sessions
+from demoshape.server.embedded_worker import EmbeddedWorker
+from demoshape.server.play import Hub
+from demoshape.server.play import router as play_router
+from demoshape.server.settings import Settings
+from demoshape.storage import data
+from demoshape.storage.db import make_engine, make_sessionmaker, upgrade
 
 log = logging.getLogger("demoshape.app")
 
-WEB_DIR = Path(__file__).resolve().parent.parent / "web"
+WEB_DIR = Path(str(resources.files("demoshape.web")))
+"""The game page and the dashboards: package data of ``demoshape.web`` (``web/`` in the repository)."""
 TOKEN_FILE = "researcher_token"
 
 
@@ -111,19 +113,18 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             allow_headers=["Authorization", "Content-Type"],
             max_age=600,
         )
-    if WEB_DIR.is_dir():
-        app.router.routes.append(_WebMount("/", StaticFiles(directory=WEB_DIR, html=True), name="web"))
+    app.router.routes.append(_WebMount("/", StaticFiles(directory=WEB_DIR, html=True), name="web"))
     return app
 
 
 class _WebMount(Mount):
     """The game page at ``/``, never answering for ``/api``: a method an API route does not allow gets the
-    router's 405 with the right ``Allow``, an unknown API path the JSON 404."""
+    router's 405 with the right ``Allow``, an unknown API path the JSON 404 (as do the package's Python files)."""
 
     def matches(self, scope: Scope) -> tuple[Match, Scope]:
         path = scope.get("path", "")
-        if path == "/api" or path.startswith("/api/"):
-            return Match.NONE, {}
+        if path == "/api" or path.startswith("/api/") or path.endswith(".py") or "/__pycache__" in path:
+            return Match.NONE, {}  # web/__init__.py only makes web/ package data; it is not a page
         return super().matches(scope)
 
 

@@ -1,7 +1,7 @@
 """The dashboards' server side: plotly.js from the installed package, and figures as Plotly JSON.
 
 The pages under ``/dashboard/`` (``web/dashboard/``) are static HTML and ES modules; every figure they draw is
-built here by :mod:`demoshape.figures` from the stored documents and returned as ``{"data", "layout"}`` for
+built here by :mod:`demoshape.presentation.figures` from the stored documents and returned as ``{"data", "layout"}`` for
 ``Plotly.react``. Everything under ``/api/figures`` and ``/api/dashboard`` needs the researcher token.
 """
 
@@ -19,17 +19,17 @@ from fastapi.responses import FileResponse
 from pydantic import StringConstraints
 from sqlalchemy import func, select
 
-from demoshape import figures
-from demoshape import maze as maze_mod
-from demoshape.analysis import analyze
-from demoshape.transfer import ValueScale, maze_values
-from demoshape.value_model import LinearValueModel
-from server.api.deps import DbDep, Researcher
-from server.api.routes.demonstrations import NO_NUL
-from server.api.routes.jobs import Id
-from server.errors import ApiError, responses
-from storage import data, jobs
-from storage.models import EpisodeRecord, GameRecord, Player
+from demoshape.core import maze as maze_mod
+from demoshape.core.analysis import analyze
+from demoshape.core.transfer import ValueScale, maze_values
+from demoshape.core.value_model import LinearValueModel
+from demoshape.presentation import figures
+from demoshape.server.api.deps import DbDep, Researcher
+from demoshape.server.api.routes.demonstrations import NO_NUL
+from demoshape.server.api.routes.jobs import Id
+from demoshape.server.errors import ApiError, responses
+from demoshape.storage import data, jobs
+from demoshape.storage.models import EpisodeRecord, GameRecord, Player
 
 PLOTLY_JS = Path(plotly.__file__).resolve().parent / "package_data" / "plotly.min.js"
 MAX_TRAJECTORIES = 200

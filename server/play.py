@@ -28,11 +28,11 @@ from fastapi import APIRouter, WebSocket
 from sqlalchemy.orm import Session, sessionmaker
 from starlette.websockets import WebSocketState
 
-from demoshape.analysis import source_agent_space
-from demoshape.flappy import Episode, Game, Physics
-from server.settings import Settings
-from server.writer import Writer
-from storage import data
+from demoshape.core.analysis import source_agent_space
+from demoshape.core.flappy import Episode, Game, Physics
+from demoshape.server.settings import Settings
+from demoshape.server.writer import Writer
+from demoshape.storage import data
 
 log = logging.getLogger("demoshape.play")
 

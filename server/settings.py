@@ -7,6 +7,8 @@ from pathlib import Path
 from pydantic import Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
+from demoshape.server.jobs.config import WorkerConfig
+
 
 class Settings(BaseSettings):
     """Every knob of the recording server. Each field reads ``DEMOSHAPE_<NAME>`` from the environment."""
@@ -67,6 +69,13 @@ class Settings(BaseSettings):
         if self.database_url:
             return self.database_url
         return f"sqlite:///{(self.data_dir / 'demoshape.sqlite3').resolve()}"
+
+    def worker_config(self) -> WorkerConfig:
+        """The part of these settings a job worker reads (the jobs layer knows no web settings)."""
+        return WorkerConfig(
+            database_url=self.resolved_database_url(), job_threads=self.job_threads,
+            job_heartbeat_seconds=self.job_heartbeat_seconds, job_stale_seconds=self.job_stale_seconds,
+            dask_scheduler=self.dask_scheduler, dask_runs_per_task=self.dask_runs_per_task)
 
     def backend(self) -> str:
         return self.resolved_database_url().split(":", 1)[0].split("+", 1)[0]

@@ -26,8 +26,8 @@ from sqlalchemy import update
 from sqlalchemy.exc import DBAPIError
 from sqlalchemy.orm import Session, sessionmaker
 
-from storage import data
-from storage.models import GameRecord, utcnow
+from demoshape.storage import data
+from demoshape.storage.models import GameRecord, utcnow
 
 log = logging.getLogger("demoshape.writer")
 

@@ -11,9 +11,9 @@ import numpy as np
 from sqlalchemy import Select, bindparam, delete, func, insert, select, update
 from sqlalchemy.orm import Session
 
-from demoshape.demos_format import Demonstration
-from demoshape.flappy import TRAJECTORY_FIELDS, Episode, Physics
-from storage.models import EpisodeRecord, GameRecord, Player, PlaySession, utcnow
+from demoshape.core.demos_format import Demonstration
+from demoshape.core.flappy import TRAJECTORY_FIELDS, Episode, Physics
+from demoshape.storage.models import EpisodeRecord, GameRecord, Player, PlaySession, utcnow
 
 INT_FIELDS = ("t", "flap")
 

@@ -15,7 +15,7 @@ from typing import Any
 from sqlalchemy import case, func, select, update
 from sqlalchemy.orm import Session
 
-from storage.models import FINISHED_STATUSES, Analysis, Job, Run, utcnow
+from demoshape.storage.models import FINISHED_STATUSES, Analysis, Job, Run, utcnow
 
 
 def new_id() -> str:

@@ -10,9 +10,9 @@ from fastapi import Depends, Request
 from fastapi.security import HTTPBearer
 from sqlalchemy.orm import Session
 
-from server.errors import ApiError
-from server.play import Hub
-from server.settings import Settings
+from demoshape.server.errors import ApiError
+from demoshape.server.play import Hub
+from demoshape.server.settings import Settings
 
 
 def get_db(request: Request) -> Iterator[Session]:

@@ -1,6 +1,6 @@
 """Learning runs on a Dask distributed cluster: each block of runs is one independent task.
 
-The learning code is the domain's :func:`demoshape.experiment.run_block`, the same as the local executor runs;
+The learning code is the domain's :func:`demoshape.core.experiment.run_block`, the same as the local executor runs;
 run ``i`` gives the same numbers wherever it is computed, so a study through Dask equals the local one.
 Workers need demoshape installed (the same version); nothing else is shipped to them but the blocks.
 """
@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from distributed import Client, as_completed
 
-from demoshape.experiment import BlockResult, Progress, RunBlock, run_block
+from demoshape.core.experiment import BlockResult, Progress, RunBlock, run_block
 
 
 def _compute(block: RunBlock) -> BlockResult:
@@ -17,7 +17,7 @@ def _compute(block: RunBlock) -> BlockResult:
 
 
 class DaskExecutor:
-    """Callable as a :data:`demoshape.study.Executor`; ``address`` is the scheduler, e.g. ``tcp://host:8786``."""
+    """Callable as a :data:`demoshape.core.study.Executor`; ``address`` is the scheduler, e.g. ``tcp://host:8786``."""
 
     def __init__(self, address: str, timeout: float = 30.0) -> None:
         self.client = Client(address, timeout=timeout, set_as_default=False)

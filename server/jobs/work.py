@@ -1,7 +1,7 @@
 """What each kind of job computes, from its recorded parameters: the only place jobs meet the domain.
 
 An analysis counts visits and fits L for each radius over exactly the demonstrations recorded in its params;
-a run is the domain's study (:func:`demoshape.study.run_study`) over the demonstrations of its analysis (or the
+a run is the domain's study (:func:`demoshape.core.study.run_study`) over the demonstrations of its analysis (or the
 scripted demonstrator's, as ``demoshape reproduce`` uses without ``--demos-file``), so a run's ``results.json``
 is the same document, number for number, as ``reproduce`` gives for the same demonstrations and seed.
 """
@@ -11,9 +11,9 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from typing import Any
 
-from demoshape.analysis import analyze
-from demoshape.demos_format import Demonstration
-from demoshape.study import Executor, StudyConfig, StudyResult, local_executor, results_document, run_study
+from demoshape.core.analysis import analyze
+from demoshape.core.demos_format import Demonstration
+from demoshape.core.study import Executor, StudyConfig, StudyResult, local_executor, results_document, run_study
 
 Tick = Callable[[int, str | None], None]
 """Progress: (units done, stage). May raise to stop the job."""

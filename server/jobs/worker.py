@@ -22,12 +22,12 @@ from typing import Any
 
 from sqlalchemy.orm import Session, sessionmaker
 
-from demoshape import qlearning
-from demoshape.study import Executor, StudyConfig, local_executor
-from server.jobs import work
-from server.settings import Settings
-from storage import data, jobs
-from storage.db import make_engine, make_sessionmaker, upgrade
+from demoshape.core import qlearning
+from demoshape.core.study import Executor, StudyConfig, local_executor
+from demoshape.server.jobs import work
+from demoshape.server.jobs.config import WorkerConfig
+from demoshape.storage import data, jobs
+from demoshape.storage.db import make_engine, make_sessionmaker, upgrade
 
 log = logging.getLogger("demoshape.worker")
 POLL_SECONDS = 0.5
@@ -52,7 +52,7 @@ class _Flags:
 
 
 class JobRunner:
-    def __init__(self, maker: sessionmaker[Session], settings: Settings, name: str | None = None,
+    def __init__(self, maker: sessionmaker[Session], settings: WorkerConfig, name: str | None = None,
                  parent_pid: int | None = None) -> None:
         self.maker = maker
         self.settings = settings
@@ -178,7 +178,7 @@ class JobRunner:
     def executor(self) -> Executor:
         if self._executor is None:
             if self.settings.dask_scheduler:
-                from server.jobs.dask_executor import DaskExecutor
+                from demoshape.server.jobs.dask_executor import DaskExecutor
 
                 self._executor = DaskExecutor(self.settings.dask_scheduler)
             else:
@@ -189,16 +189,15 @@ class JobRunner:
         return self.parent_pid is not None and os.getppid() != self.parent_pid
 
 
-def worker_main(settings_data: dict[str, Any], parent_pid: int | None = None) -> None:
+def worker_main(config: WorkerConfig, parent_pid: int | None = None) -> None:
     """Entry point of a worker process (embedded or ``demoshape worker``)."""
     logging.basicConfig(level=logging.WARNING, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     with contextlib.suppress(OSError):
         os.nice(10)
-    settings = Settings(**settings_data)
-    qlearning.set_threads(settings.job_threads)
-    engine = make_engine(settings.resolved_database_url())
+    qlearning.set_threads(config.job_threads)
+    engine = make_engine(config.database_url)
     upgrade(engine)
-    runner = JobRunner(make_sessionmaker(engine), settings, parent_pid=parent_pid)
+    runner = JobRunner(make_sessionmaker(engine), config, parent_pid=parent_pid)
     signal.signal(signal.SIGTERM, lambda *_: runner.shutdown.set())
     signal.signal(signal.SIGINT, lambda *_: runner.shutdown.set())
     try:

@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 from playwright.sync_api import Page
 
-from demoshape.flappy import TRAJECTORY_FIELDS, Physics, replay
+from demoshape.core.flappy import TRAJECTORY_FIELDS, Physics, replay
 from tests.support.live import LiveServer
 
 HOOK = "window.demoshape"

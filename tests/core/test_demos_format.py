@@ -6,10 +6,10 @@ import json
 
 import pytest
 
-from demoshape import demos_format
-from demoshape.demonstrator import play
-from demoshape.demos_format import DemosFormatError
-from demoshape.flappy import replay
+from demoshape.core import demos_format
+from demoshape.core.demonstrator import play
+from demoshape.core.demos_format import DemosFormatError
+from demoshape.core.flappy import replay
 
 
 def _line() -> dict:

@@ -6,8 +6,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from demoshape.demonstrator import Skill, play
-from demoshape.flappy import Game, Physics, replay
+from demoshape.core.demonstrator import Skill, play
+from demoshape.core.flappy import Game, Physics, replay
 
 PHYSICS = Physics()
 

@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from demoshape import maze, qlearning
-from demoshape.experiment import Condition, LearningSettings, run_condition
-from demoshape.maze import parse
-from demoshape.transfer import KINDS, initial_q, start_for
+from demoshape.core import maze, qlearning
+from demoshape.core.experiment import Condition, LearningSettings, run_condition
+from demoshape.core.maze import parse
+from demoshape.core.transfer import KINDS, initial_q, start_for
 
 SMALL = """\
 S....C...
@@ -143,7 +143,7 @@ def test_greedy_return_is_nan_for_a_policy_that_loops() -> None:
 
 
 def test_blocks_of_runs_merge_into_exactly_one_call() -> None:
-    from demoshape.experiment import blocks, merge, run_block
+    from demoshape.core.experiment import blocks, merge, run_block
 
     m = maze.load("cliff-walk")
     cond = Condition("init", "init", values=_values(m))

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from demoshape import maze
-from demoshape.experiment import LearningSettings
-from demoshape.study import StudyConfig, results_document, run_study
+from demoshape.core import maze
+from demoshape.core.experiment import LearningSettings
+from demoshape.core.study import StudyConfig, results_document, run_study
 
 
 @pytest.mark.slow

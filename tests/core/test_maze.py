@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from demoshape import maze
-from demoshape.maze import CLIFF_REWARD, LayoutError, parse
+from demoshape.core import maze
+from demoshape.core.maze import CLIFF_REWARD, LayoutError, parse
 
 SMALL = """\
 # a comment line is skipped

@@ -8,9 +8,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from demoshape import cli, statistics
-from demoshape.experiment import LearningSettings
-from demoshape.study import StudyConfig, bot_demonstrations, plan, results_document, run_study
+from demoshape import cli
+from demoshape.core import statistics
+from demoshape.core.experiment import LearningSettings
+from demoshape.core.study import StudyConfig, bot_demonstrations, plan, results_document, run_study
 
 SMALL = StudyConfig(maze="cliff-walk", demos=(3, 6), radii=(0.0, 2.0), fig6_radius=2.0,
                     learning=LearningSettings(runs=6, episodes=30), source_rl_ticks=200_000)
@@ -100,7 +101,7 @@ def test_reproduce_refuses_a_bad_demos_file_naming_the_line(tmp_path: Path, caps
 
 
 def test_reproduce_refuses_too_few_demonstrations(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
-    from demoshape import demos_format
+    from demoshape.core import demos_format
 
     path = tmp_path / "few.jsonl"
     demos_format.write(str(path), bot_demonstrations(2))
@@ -117,7 +118,7 @@ def test_blocks_of_runs_give_the_same_study() -> None:
 
 
 def test_episode_ranges() -> None:
-    from demoshape.report import episode_ranges
+    from demoshape.presentation.report import episode_ranges
 
     assert episode_ranges([1, 2, 3, 7, 9, 10]) == "1-3, 7, 9-10"
     assert episode_ranges([]) == "none"

@@ -8,9 +8,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
-from demoshape.agent_space import AgentSpace, beacons_around
-from demoshape.value_model import fit
-from demoshape.visits import Domain, count_visits, count_visits_brute, disc_offsets
+from demoshape.core.agent_space import AgentSpace, beacons_around
+from demoshape.core.value_model import fit
+from demoshape.core.visits import Domain, count_visits, count_visits_brute, disc_offsets
 
 points = hnp.arrays(np.float64, st.tuples(st.integers(0, 60), st.just(2)),
                     elements=st.floats(-14, 14, allow_nan=False))

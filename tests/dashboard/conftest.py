@@ -10,8 +10,8 @@ from typing import Any
 
 import pytest
 
-from demoshape import demos_format
-from demoshape.study import bot_demonstrations
+from demoshape.core import demos_format
+from demoshape.core.study import bot_demonstrations
 from tests.browser.conftest import ARTIFACTS, CHROMIUM, CHROMIUM_ARGS
 from tests.support.live import LiveServer
 

@@ -6,8 +6,8 @@ from collections.abc import Iterator
 
 import pytest
 
-from demoshape.demonstrator import play
-from demoshape.demos_format import dumps, from_game
+from demoshape.core.demonstrator import play
+from demoshape.core.demos_format import dumps, from_game
 from tests.support.live import LiveServer
 
 

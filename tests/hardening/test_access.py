@@ -17,11 +17,11 @@ import pytest
 from websockets.asyncio.client import connect
 from websockets.exceptions import ConnectionClosed
 
-from server.api import deps
-from server.app import create_app
-from server.bench import free_port, wait_healthy
-from server.play import origin_allowed
-from server.settings import Settings
+from demoshape.server.api import deps
+from demoshape.server.app import create_app
+from demoshape.server.play import origin_allowed
+from demoshape.server.settings import Settings
+from demoshape.tools.devserver import free_port, wait_healthy
 from tests.support.live import FAST, LiveServer, recv_json, recv_type
 
 OPENAPI = create_app(Settings()).openapi()
@@ -166,7 +166,7 @@ def test_tokens_are_compared_in_constant_time(monkeypatch: pytest.MonkeyPatch) -
     with pytest.raises(Exception, match="researcher token"):
         deps.require_researcher(request)  # type: ignore[arg-type]
     assert calls == [(b"guess", b"the-real-token")]
-    from server import play
+    from demoshape.server import play
 
     assert "compare_digest" not in inspect.getsource(play.Hub.session_for)
     assert "hash_token(token)" in inspect.getsource(play.Hub.session_for)

@@ -22,13 +22,13 @@ import orjson
 import pytest
 from sqlalchemy import text
 
-from demoshape.flappy import TRAJECTORY_FIELDS
-from server.soak import Tally, run_load
-from server.verify import verify_database
-from server.wsclient import open_socket
-from storage import data
-from storage.db import make_engine, make_sessionmaker
-from storage.models import EpisodeRecord
+from demoshape.core.flappy import TRAJECTORY_FIELDS
+from demoshape.storage import data
+from demoshape.storage.db import make_engine, make_sessionmaker
+from demoshape.storage.models import EpisodeRecord
+from demoshape.tools.soak import Tally, run_load
+from demoshape.tools.verify import verify_database
+from demoshape.tools.wsclient import open_socket
 from tests.support.live import LiveServer
 from tests.support.postgres import Cluster
 

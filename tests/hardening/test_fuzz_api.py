@@ -21,8 +21,8 @@ from jsonschema import Draft202012Validator
 from schemathesis.core.parameters import ParameterLocation
 from schemathesis.specs.openapi.checks import negative_data_rejection, positive_data_acceptance
 
-from server.app import create_app
-from server.settings import Settings
+from demoshape.server.app import create_app
+from demoshape.server.settings import Settings
 from tests.support.live import LiveServer
 
 EXAMPLES = 60

@@ -24,7 +24,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from server.wsclient import OP_BINARY, OP_CLOSE, OP_CONT, OP_PING, OP_TEXT, RawSocket, frame, open_socket
+from demoshape.tools.wsclient import OP_BINARY, OP_CLOSE, OP_CONT, OP_PING, OP_TEXT, RawSocket, frame, open_socket
 from tests.support.live import LiveServer
 
 MESSAGE_TYPES = {"hello", "game", "state", "stored", "over", "paused", "resumed", "pong", "error"}

@@ -9,8 +9,8 @@ import json
 
 import pytest
 
-from demoshape.demonstrator import play
-from demoshape.demos_format import dumps, from_game
+from demoshape.core.demonstrator import play
+from demoshape.core.demos_format import dumps, from_game
 from tests.support.live import LiveServer
 
 HOSTILE = ["%00", "a%00b", "%ED%A0%80", "%F0%9F%90%A6" * 50, "x" * 5000, "%27%3B--", "..%2F..%2Fetc%2Fpasswd",

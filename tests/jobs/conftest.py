@@ -6,7 +6,7 @@ from collections.abc import Iterator
 
 import pytest
 
-from server.jobs.dask_local import local_cluster
+from demoshape.tools.dask_local import local_cluster
 
 
 @pytest.fixture(scope="session")

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from demoshape.experiment import LearningSettings
-from demoshape.study import StudyConfig, results_document, run_study
-from server.jobs.dask_executor import DaskExecutor
+from demoshape.core.experiment import LearningSettings
+from demoshape.core.study import StudyConfig, results_document, run_study
+from demoshape.server.jobs.dask_executor import DaskExecutor
 
 SMALL = StudyConfig(maze="cliff-walk", demos=(3,), radii=(1.0,), fig6_radius=1.0, source_rl_ticks=100_000,
                     learning=LearningSettings(runs=6, episodes=20, seed=3))

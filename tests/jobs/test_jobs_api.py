@@ -12,10 +12,10 @@ from typing import Any
 
 import pytest
 
-from demoshape import demos_format
-from demoshape.study import StudyConfig, bot_demonstrations, results_document, run_study
-from storage import jobs as job_data
-from storage.db import make_engine, make_sessionmaker
+from demoshape.core import demos_format
+from demoshape.core.study import StudyConfig, bot_demonstrations, results_document, run_study
+from demoshape.storage import jobs as job_data
+from demoshape.storage.db import make_engine, make_sessionmaker
 from tests.support.live import LiveServer
 
 WORKER = {"DEMOSHAPE_EMBEDDED_WORKER": "true", "DEMOSHAPE_JOB_HEARTBEAT_SECONDS": "0.3",

@@ -9,8 +9,8 @@ from collections.abc import Iterator
 import numpy as np
 import pytest
 
-from demoshape.demonstrator import play
-from demoshape.demos_format import dumps, from_game, loads
+from demoshape.core.demonstrator import play
+from demoshape.core.demos_format import dumps, from_game, loads
 from tests.support.live import LiveServer
 
 

@@ -10,9 +10,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from demoshape.demos_format import loads
-from server.bench import run_server_bench
-from server.bot import run_bots
+from demoshape.core.demos_format import loads
+from demoshape.tools.bot import run_bots
+from demoshape.tools.server_bench import run_server_bench
 from tests.support.live import LiveServer
 from tests.support.postgres import Cluster
 

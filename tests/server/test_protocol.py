@@ -10,7 +10,7 @@ import pytest
 from websockets.asyncio.client import ClientConnection, connect
 from websockets.exceptions import ConnectionClosed
 
-from demoshape.flappy import Physics, replay
+from demoshape.core.flappy import Physics, replay
 from tests.support.live import LiveServer, open_game, recv_json, recv_type
 
 

@@ -8,12 +8,12 @@ import numpy as np
 import pytest
 from sqlalchemy.orm import Session, sessionmaker
 
-from demoshape.demonstrator import play
-from demoshape.demos_format import from_game
-from demoshape.flappy import TRAJECTORY_FIELDS, Physics
-from server.verify import verify_database
-from storage import data
-from storage.db import make_engine, make_sessionmaker, upgrade
+from demoshape.core.demonstrator import play
+from demoshape.core.demos_format import from_game
+from demoshape.core.flappy import TRAJECTORY_FIELDS, Physics
+from demoshape.storage import data
+from demoshape.storage.db import make_engine, make_sessionmaker, upgrade
+from demoshape.tools.verify import verify_database
 
 
 @pytest.fixture

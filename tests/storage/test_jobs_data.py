@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from storage import jobs
-from storage.db import make_engine, make_sessionmaker, upgrade
+from demoshape.storage import jobs
+from demoshape.storage.db import make_engine, make_sessionmaker, upgrade
 
 
 def test_claim_beat_finish_and_the_races_between_them(database_url: str) -> None:

@@ -6,8 +6,8 @@ from alembic.autogenerate import compare_metadata
 from alembic.migration import MigrationContext
 from sqlalchemy import inspect
 
-from storage.db import downgrade, make_engine, upgrade
-from storage.models import Base
+from demoshape.storage.db import downgrade, make_engine, upgrade
+from demoshape.storage.models import Base
 
 
 def test_upgrade_to_head_matches_the_models(database_url: str) -> None:

@@ -14,7 +14,7 @@ from typing import Any
 import httpx
 from websockets.asyncio.client import ClientConnection, connect
 
-from server.bench import free_port, start_server, wait_healthy
+from demoshape.tools.devserver import free_port, start_server, wait_healthy
 
 FAST = {"DEMOSHAPE_TICK_RATE": "300", "DEMOSHAPE_MAX_MESSAGES_PER_SECOND": "1000",
         "DEMOSHAPE_SESSIONS_PER_MINUTE": "1000", "DEMOSHAPE_EMBEDDED_WORKER": "false"}

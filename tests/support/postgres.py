@@ -10,7 +10,7 @@ import tempfile
 import uuid
 from pathlib import Path
 
-from server.bench import free_port
+from demoshape.tools.devserver import free_port
 
 
 def find_bin() -> Path | None:

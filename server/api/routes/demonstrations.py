@@ -14,12 +14,12 @@ from fastapi.responses import StreamingResponse
 from pydantic import BeforeValidator
 from sqlalchemy.orm import Session
 
-from demoshape.demos_format import Demonstration, DemosFormatError, dumps, iter_lines, loads
-from demoshape.flappy import TRAJECTORY_FIELDS
-from server.api.deps import DbDep, Researcher
-from server.errors import ApiError, responses
-from storage import data
-from storage.models import EpisodeRecord, GameRecord
+from demoshape.core.demos_format import Demonstration, DemosFormatError, dumps, iter_lines, loads
+from demoshape.core.flappy import TRAJECTORY_FIELDS
+from demoshape.server.api.deps import DbDep, Researcher
+from demoshape.server.errors import ApiError, responses
+from demoshape.storage import data
+from demoshape.storage.models import EpisodeRecord, GameRecord
 
 router = APIRouter(tags=["demonstrations"])
 

@@ -7,9 +7,9 @@ from typing import Any
 from fastapi import APIRouter
 from sqlalchemy import text
 
-from server.api.deps import DbDep, HubDep, SettingsDep
-from server.errors import ApiError
-from storage import data
+from demoshape.server.api.deps import DbDep, HubDep, SettingsDep
+from demoshape.server.errors import ApiError
+from demoshape.storage import data
 
 router = APIRouter(tags=["health"])
 

@@ -15,16 +15,16 @@ from fastapi import APIRouter, Header, Path, Query, Request
 from fastapi.responses import JSONResponse
 from pydantic import BaseModel, Field
 
-from demoshape import maze as maze_mod
-from demoshape.experiment import LearningSettings
-from demoshape.study import StudyConfig, plan
-from demoshape.transfer import KINDS, ValueScale
-from server.api.deps import DbDep, Researcher
-from server.api.routes.demonstrations import MAX_INT, NO_NUL
-from server.errors import ApiError, responses
-from server.jobs import work
-from storage import data, jobs
-from storage.models import Job, Run
+from demoshape.core import maze as maze_mod
+from demoshape.core.experiment import LearningSettings
+from demoshape.core.study import StudyConfig, plan
+from demoshape.core.transfer import KINDS, ValueScale
+from demoshape.server.api.deps import DbDep, Researcher
+from demoshape.server.api.routes.demonstrations import MAX_INT, NO_NUL
+from demoshape.server.errors import ApiError, responses
+from demoshape.server.jobs import work
+from demoshape.storage import data, jobs
+from demoshape.storage.models import Job, Run
 
 router = APIRouter(tags=["jobs"], dependencies=[Researcher])
 T = TypeVar("T")

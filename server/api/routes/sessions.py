@@ -12,10 +12,10 @@ from typing import Literal
 from fastapi import APIRouter, Request
 from pydantic import BaseModel, Field, field_validator
 
-from server.api.deps import DbDep, HubDep, SettingsDep
-from server.errors import ApiError, responses
-from server.play import SessionInfo, hash_token
-from storage import data
+from demoshape.server.api.deps import DbDep, HubDep, SettingsDep
+from demoshape.server.errors import ApiError, responses
+from demoshape.server.play import SessionInfo, hash_token
+from demoshape.storage import data
 
 router = APIRouter(tags=["sessions"])
 

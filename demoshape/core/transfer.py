@@ -23,8 +23,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from demoshape.maze import Maze
-from demoshape.value_model import LinearValueModel
+from demoshape.core.maze import Maze
+from demoshape.core.value_model import LinearValueModel
 
 KINDS = ("none", "init", "shaping", "rl-value", "reward-only", "flat")
 NEEDS_MODEL = ("init", "shaping", "rl-value", "flat")

@@ -15,12 +15,12 @@ from typing import Any
 
 import numpy as np
 
-from demoshape import maze as maze_mod
-from demoshape import statistics
-from demoshape.analysis import Analysis, analyze, analyze_rl, successful
-from demoshape.demonstrator import Skill, play
-from demoshape.demos_format import Demonstration, from_game
-from demoshape.experiment import (
+from demoshape.core import maze as maze_mod
+from demoshape.core import statistics
+from demoshape.core.analysis import Analysis, analyze, analyze_rl, successful
+from demoshape.core.demonstrator import Skill, play
+from demoshape.core.demos_format import Demonstration, from_game
+from demoshape.core.experiment import (
     BlockResult,
     Condition,
     ConditionResult,
@@ -31,9 +31,9 @@ from demoshape.experiment import (
     merge,
     run_block,
 )
-from demoshape.flappy import Physics
-from demoshape.maze import Maze
-from demoshape.transfer import KINDS, ValueScale, maze_values
+from demoshape.core.flappy import Physics
+from demoshape.core.maze import Maze
+from demoshape.core.transfer import KINDS, ValueScale, maze_values
 
 StudyProgress = Callable[[str, int, int], None]
 """Called with (what is running, units done, units in all); units are run-episodes."""

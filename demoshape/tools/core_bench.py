@@ -8,10 +8,10 @@ from typing import Any
 import numba
 import numpy as np
 
-from demoshape import maze as maze_mod
-from demoshape import qlearning
-from demoshape.study import bot_demonstrations
-from demoshape.visits import Domain, count_visits, count_visits_brute
+from demoshape.core import maze as maze_mod
+from demoshape.core import qlearning
+from demoshape.core.study import bot_demonstrations
+from demoshape.core.visits import Domain, count_visits, count_visits_brute
 
 ALPHA, GAMMA, EPSILON = 0.1, 0.99, 0.05
 

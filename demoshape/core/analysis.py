@@ -7,12 +7,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from demoshape.agent_space import AgentSpace, beacons_around
-from demoshape.demos_format import Demonstration
-from demoshape.flappy import Physics
-from demoshape.source_rl import counting_domain, state_values
-from demoshape.value_model import LinearValueModel, fit
-from demoshape.visits import Domain, count_visits
+from demoshape.core.agent_space import AgentSpace, beacons_around
+from demoshape.core.demos_format import Demonstration
+from demoshape.core.flappy import Physics
+from demoshape.core.source_rl import counting_domain, state_values
+from demoshape.core.value_model import LinearValueModel, fit
+from demoshape.core.visits import Domain, count_visits
 
 GOAL = (0.0, 0.0)
 """The source task's goal in counting coordinates: at the next tube's right edge, on its window's middle line."""

@@ -1,18 +1,18 @@
 """The soak test: K bot players for T minutes against a server, some of them misbehaving, with a reconciliation.
 
-``python -m server.soak --players 200 --minutes 10 --misbehaving 0.1 [--server URL --database URL --server-pid PID]
-[--json]`` (also ``demoshape soak``). Without ``--server`` it starts ``demoshape serve`` on a free port with a
-temporary SQLite database. Well-behaved bots play the demonstrator's policy game after game. Misbehaving bots
-take turns at four faults: *flood* (a burst of messages, closed with 4429), *garbage* (bad JSON, unknown types,
-binary junk between flaps), *drop* (the TCP connection cut mid-episode) and *reconnect* (a normal close
-mid-episode, then a new socket at once).
+``python -m demoshape.tools.soak --players 200 --minutes 10 --misbehaving 0.1
+[--server URL --database URL --server-pid PID] [--json]`` (also ``demoshape soak``). Without ``--server`` it
+starts ``demoshape serve`` on a free port with a temporary SQLite database. Well-behaved bots play the
+demonstrator's policy game after game. Misbehaving bots take turns at four faults: *flood* (a burst of messages,
+closed with 4429), *garbage* (bad JSON, unknown types, binary junk between flaps), *drop* (the TCP connection cut
+mid-episode) and *reconnect* (a normal close mid-episode, then a new socket at once).
 
 Reported: ticks per second of every well-behaved game (min, p1, mean), flap-to-state latency after the warm-up
 (p50, p99), the server's resident memory sampled from ``/proc/PID/status`` (growth after the warm-up), and the
 reconciliation: every episode a client saw finish is in the database, the only other stored episodes are the
 incomplete ones of sockets that went away, and every stored game replays bit for bit (``demoshape verify``).
 
-The bots are :class:`~server.wsclient.RawSocket` protocols in one uvloop process: a state costs a bot a few
+The bots are :class:`~demoshape.tools.wsclient.RawSocket` protocols in one uvloop process: a state costs a bot a few
 microseconds (one frame parse, one ``orjson.loads``, one decision; the ``flap`` frame is pre-built).
 """
 
@@ -36,7 +36,7 @@ import httpx
 import numpy as np
 import orjson
 
-from server.wsclient import OP_BINARY, RawSocket, frame, open_socket
+from demoshape.tools.wsclient import OP_BINARY, RawSocket, frame, open_socket
 
 FLAP = frame(b'{"type":"flap"}')
 START = frame(b'{"type":"start"}')
@@ -62,7 +62,7 @@ class Tally:
 
 
 class Policy:
-    """The demonstrator's rule (``demoshape.demonstrator``) on a ``random.Random``: cheap per decision."""
+    """The demonstrator's rule (``demoshape.core.demonstrator``) on a ``random.Random``: cheap per decision."""
 
     __slots__ = ("miss", "offset", "rng", "spread", "spurious", "tube")
 
@@ -331,10 +331,10 @@ def reconcile(database: str, player: str, good: Tally, bad: Tally) -> dict[str, 
     """Client-side episode ids against the database, and a bit-exact replay of every game of the run."""
     from sqlalchemy import select
 
-    from server.verify import check_game
-    from storage import data
-    from storage.db import make_engine, make_sessionmaker
-    from storage.models import EpisodeRecord, GameRecord, Player
+    from demoshape.storage import data
+    from demoshape.storage.db import make_engine, make_sessionmaker
+    from demoshape.storage.models import EpisodeRecord, GameRecord, Player
+    from demoshape.tools.verify import check_game
 
     engine = make_engine(database)
     try:
@@ -433,7 +433,7 @@ def soak(server: str | None, database: str | None, pid: int | None, players: int
          misbehaving: float, warmup: float | None = None, seed: int = 0,
          env: dict[str, str] | None = None) -> dict[str, Any]:
     """Runs the soak (starting a server unless ``server`` is given) and returns the report."""
-    from server.bench import free_port, start_server
+    from demoshape.tools.devserver import free_port, start_server
 
     warmup = min(60.0, seconds / 4) if warmup is None else warmup
     proc = None
@@ -507,7 +507,7 @@ def print_report(r: dict[str, Any]) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m server.soak", description=__doc__.split("\n\n")[0])
+    p = argparse.ArgumentParser(prog="python -m demoshape.tools.soak", description=__doc__.split("\n\n")[0])
     p.add_argument("--players", type=int, default=200)
     p.add_argument("--minutes", type=float, default=10.0)
     p.add_argument("--misbehaving", type=float, default=0.1, help="fraction of players that misbehave")

@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from demoshape.flappy import TRAJECTORY_FIELDS, Episode, Game, Physics
+from demoshape.core.flappy import TRAJECTORY_FIELDS, Episode, Game, Physics
 
 SOURCES = ("human", "bot")
 _INT_FIELDS = ("t", "flap")

@@ -5,7 +5,7 @@ The MDP mirrors the maze's reward convention: -1 per tick, -100 for touching any
 the episode ends with success when the bird reaches the next tube's right edge. The state is the counting state
 (dx, rounded dy) plus the bird's speed in buckets of ``V_STEP`` (the counting state alone is not Markov). The
 value of a counting state is the visit-weighted mean over speeds of ``max_a Q``. The physics is eq. 12 with the
-same :class:`~demoshape.flappy.Physics`, compiled here for speed; it is not the bit-exact replay path.
+same :class:`~demoshape.core.flappy.Physics`, compiled here for speed; it is not the bit-exact replay path.
 """
 
 from __future__ import annotations
@@ -15,16 +15,16 @@ import math
 import numpy as np
 from numba import njit
 
-from demoshape.flappy import Physics
-from demoshape.qlearning import _below, _next, _uniform, seed_states
-from demoshape.visits import Domain
+from demoshape.core.flappy import Physics
+from demoshape.core.qlearning import _below, _next, _uniform, seed_states
+from demoshape.core.visits import Domain
 
 V_STEP = 0.5
 DEATH_REWARD = -100.0
 
 
 def counting_domain(physics: Physics) -> Domain:
-    """The counting states of :mod:`demoshape.visits` for this physics: dx in [0, spacing], |dy| <= height/2."""
+    """The counting states of :mod:`demoshape.core.visits` for this physics: dx in [0, spacing], |dy| <= height/2."""
     half = math.floor(physics.height / 2)
     return Domain(0, physics.tube_spacing, -half, half)
 
@@ -82,7 +82,7 @@ def state_values(physics: Physics, ticks: int = 3_000_000, seed: int = 0, alpha:
                  gamma: float = 0.99, epsilon: float = 0.05) -> tuple[np.ndarray, np.ndarray]:
     """Learn the source task for ``ticks`` ticks; return V over the counting domain and the visit mask.
 
-    Both are indexed ``[dx, dy - y_min]`` like :func:`demoshape.visits.count_visits`.
+    Both are indexed ``[dx, dy - y_min]`` like :func:`demoshape.core.visits.count_visits`.
     """
     domain = counting_domain(physics)
     half = -domain.y_min

@@ -17,7 +17,7 @@ from importlib import resources
 
 import numpy as np
 
-from demoshape.agent_space import AgentSpace, beacons_around
+from demoshape.core.agent_space import AgentSpace, beacons_around
 
 FREE, CLIFF, WALL, START, GOAL = ".", "C", "W", "S", "G"
 BEACON_CHARS = "12345"
@@ -172,7 +172,7 @@ def parse(text: str, name: str = "layout", beacon_seed: int = 0) -> Maze:
 def load(name_or_path: str) -> Maze:
     """A shipped layout by name (see :data:`SHIPPED`) or a layout file by path."""
     if name_or_path in SHIPPED:
-        text = resources.files("demoshape.layouts").joinpath(f"{name_or_path}.txt").read_text()
+        text = resources.files("demoshape.core.layouts").joinpath(f"{name_or_path}.txt").read_text()
         return parse(text, name=name_or_path)
     with open(name_or_path, encoding="utf-8") as f:
         return parse(f.read(), name=name_or_path)

@@ -8,11 +8,11 @@ from dataclasses import dataclass
 import numpy as np
 from sqlalchemy.orm import Session
 
-from demoshape.flappy import TRAJECTORY_FIELDS, Physics, replay
-from server.settings import Settings
-from storage import data
-from storage.db import make_engine, make_sessionmaker, upgrade
-from storage.models import GameRecord
+from demoshape.core.flappy import TRAJECTORY_FIELDS, Physics, replay
+from demoshape.server.settings import Settings
+from demoshape.storage import data
+from demoshape.storage.db import make_engine, make_sessionmaker, upgrade
+from demoshape.storage.models import GameRecord
 
 
 @dataclass(frozen=True)

@@ -1,15 +1,14 @@
-"""Core subcommands: ``reproduce``, ``analyze`` and ``bench`` (the shell around the domain)."""
+"""Study subcommands: ``reproduce`` (the paper's experiment) and ``analyze`` (counts and L of a demonstrations file)."""
 
 from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
 from pathlib import Path
 from typing import Any
 
-from demoshape.transfer import KINDS
+from demoshape.core.transfer import KINDS
 
 
 def _ints(text: str) -> tuple[int, ...]:
@@ -34,8 +33,8 @@ def _kinds(text: str) -> tuple[str, ...]:
     return kinds
 
 
-def add_commands(sub: argparse._SubParsersAction) -> None:
-    """Registered by :mod:`demoshape.cli`."""
+def add_commands(sub: argparse._SubParsersAction[Any]) -> None:
+    """Adds ``reproduce`` and ``analyze``."""
     p = sub.add_parser("reproduce", help="run the paper's experiment and write results.json and report.html")
     p.add_argument("--maze", default="fig3", help="shipped layout name or layout file (default fig3)")
     p.add_argument("--runs", type=int, default=40)
@@ -62,14 +61,6 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     a.add_argument("--out", required=True)
     a.set_defaults(run=_analyze)
 
-    b = sub.add_parser("bench", help="throughput of the learning kernel and visit counting, or of the server")
-    b.add_argument("what", nargs="?", choices=("core", "server"), default="core")
-    b.add_argument("--json", action="store_true", help="print one JSON document")
-    b.add_argument("--server", help="bench server: URL of a running server (default: start one)")
-    b.add_argument("--bots", type=int, default=500, help="bench server: concurrent bot games")
-    b.add_argument("--seconds", type=float, default=20.0, help="bench server: duration")
-    b.set_defaults(run=_bench)
-
 
 def _fail(message: str) -> int:
     print(f"demoshape: {message}", file=sys.stderr)
@@ -77,10 +68,11 @@ def _fail(message: str) -> int:
 
 
 def _reproduce(args: argparse.Namespace) -> int:
-    from demoshape import demos_format, maze, report
-    from demoshape.experiment import LearningSettings
-    from demoshape.study import StudyConfig, results_document, run_study
-    from demoshape.transfer import ValueScale
+    from demoshape.core import demos_format, maze
+    from demoshape.core.experiment import LearningSettings
+    from demoshape.core.study import StudyConfig, results_document, run_study
+    from demoshape.core.transfer import ValueScale
+    from demoshape.presentation import report
 
     try:
         maze.load(args.maze)
@@ -137,8 +129,8 @@ def _print_summary(doc: dict[str, Any]) -> None:
 
 
 def _analyze(args: argparse.Namespace) -> int:
-    from demoshape import demos_format
-    from demoshape.analysis import analyze
+    from demoshape.core import demos_format
+    from demoshape.core.analysis import analyze
 
     try:
         demos = demos_format.read(args.demos_file)
@@ -151,27 +143,4 @@ def _analyze(args: argparse.Namespace) -> int:
     (out / "analysis.json").write_text(json.dumps(doc))
     print(f"{result.demos} successful demonstrations, radius {args.radius:g}: "
           f"coefficients {[round(b, 4) for b in doc['coefficients']]}, R^2 {result.model.r2:.4f}")
-    return 0
-
-
-def _bench(args: argparse.Namespace) -> int:
-    if args.what == "server":
-        from server.bench import run_server_bench
-
-        return run_server_bench(args.server, args.bots, args.seconds, args.json)
-    from demoshape.bench import run_core_bench
-
-    figures = run_core_bench()
-    if args.json:
-        print(json.dumps(figures, indent=2))
-    else:
-        q, v = figures["qlearning"], figures["visits"]
-        print(f"machine: {os.cpu_count()} cores; maze {q['maze']}")
-        print(f"Q-learning kernel, one core : {q['kernel_steps_per_s'] / 1e6:8.1f} M agent-steps/s")
-        print(f"Q-learning kernel, all cores: {q['parallel_steps_per_s'] / 1e6:8.1f} M agent-steps/s "
-              f"({q['parallel_speedup']:.2f}x one core, {q['threads']} threads)")
-        print(f"pure-Python loop            : {q['python_steps_per_s'] / 1e6:8.3f} M agent-steps/s "
-              f"(kernel = {q['kernel_vs_python']:.0f}x Python)")
-        print(f"visit counting, radius {v['radius']:g}   : {v['visits_per_s'] / 1e6:8.1f} M visits/s "
-              f"({v['vs_brute']:.0f}x the brute force)")
     return 0

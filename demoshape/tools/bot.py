@@ -1,6 +1,6 @@
 """The demonstrator as a protocol client: the reference client of ``docs/protocol.md`` and the load generator.
 
-It builds its :class:`~demoshape.demonstrator.View` only from what the server sends (the state and the next
+It builds its :class:`~demoshape.core.demonstrator.View` only from what the server sends (the state and the next
 tube's window), decides one bit per received state and sends ``flap`` when it wants one. Many bots run in one
 asyncio process, each on its own socket; all share one session (source ``bot``).
 """
@@ -21,8 +21,8 @@ import httpx
 import orjson
 from websockets.asyncio.client import connect
 
-from demoshape.demonstrator import Demonstrator, Skill, View
-from demoshape.flappy import Physics
+from demoshape.core.demonstrator import Demonstrator, Skill, View
+from demoshape.core.flappy import Physics
 
 
 @dataclass

@@ -13,9 +13,9 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from demoshape import qlearning
-from demoshape.maze import Maze
-from demoshape.transfer import start_for
+from demoshape.core import qlearning
+from demoshape.core.maze import Maze
+from demoshape.core.transfer import start_for
 
 Progress = Callable[[int, int], None]
 """Called with (episodes done, episodes in all) summed over runs."""

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from demoshape.flappy import Game, Physics
+from demoshape.core.flappy import Game, Physics
 
 
 @dataclass(frozen=True)

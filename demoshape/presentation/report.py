@@ -8,7 +8,7 @@ from typing import Any
 
 import plotly.io as pio
 
-from demoshape import figures
+from demoshape.presentation import figures
 
 
 def _fmt(x: float | None) -> str:

@@ -2,9 +2,9 @@
 
 Reports the tick rate each game achieved (states received per second), the flap-to-state latency (from sending
 ``flap`` to receiving the state whose ``f`` is 1) and whether every finished episode is in the database. The
-bots run in one or two worker processes (``python -m server.bench --worker``) so that the load generator is
-not the bottleneck; without ``--server`` a server is started in a subprocess on a free port with a temporary
-SQLite database.
+bots run in one or two worker processes (``python -m demoshape.tools.server_bench --worker``) so that the load
+generator is not the bottleneck; without ``--server`` a server is started in a subprocess on a free port with a
+temporary SQLite database.
 """
 
 from __future__ import annotations
@@ -13,8 +13,6 @@ import argparse
 import asyncio
 import contextlib
 import json
-import os
-import socket
 import subprocess
 import sys
 import tempfile
@@ -26,8 +24,10 @@ from typing import Any
 import httpx
 import numpy as np
 
+from demoshape.tools.devserver import free_port, start_server
+
 WORKER_BOTS = 1000
-"""Bots per worker process before a second worker is used (a bot of :mod:`server.soak` costs a few
+"""Bots per worker process before a second worker is used (a bot of :mod:`demoshape.tools.soak` costs a few
 microseconds per state, so one process carries them all on two cores)."""
 RAMP_SECONDS = 2.0
 """The bots' connections are spread over this long."""
@@ -35,41 +35,8 @@ WARMUP_SECONDS = 3.0
 """Latencies count only after this warm-up (the ramp included); a run lasts warm-up + ``seconds``."""
 
 
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
-def start_server(
-    data_dir: Path, port: int, env: dict[str, str] | None = None, database: str | None = None
-) -> subprocess.Popen[bytes]:
-    """``demoshape serve`` in a subprocess; returns once ``/api/health`` answers."""
-    full_env = {**os.environ, "DEMOSHAPE_DATA_DIR": str(data_dir), **(env or {})}
-    cmd = [sys.executable, "-m", "demoshape.cli", "serve", "--port", str(port)]
-    if database:
-        cmd += ["--database", database]
-    log = open(data_dir / "server.log", "ab")  # noqa: SIM115 - closed with the process
-    proc = subprocess.Popen(cmd, env=full_env, stdout=log, stderr=subprocess.STDOUT)
-    log.close()
-    wait_healthy(f"http://127.0.0.1:{port}", proc)
-    return proc
-
-
-def wait_healthy(url: str, proc: subprocess.Popen[bytes] | None = None, timeout: float = 30.0) -> None:
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        if proc is not None and proc.poll() is not None:
-            raise RuntimeError(f"the server exited with {proc.returncode}")
-        with contextlib.suppress(httpx.HTTPError):
-            if httpx.get(f"{url}/api/health", timeout=2).status_code == 200:
-                return
-        time.sleep(0.1)
-    raise RuntimeError(f"no healthy server at {url} after {timeout} s")
-
-
 def _worker(args: argparse.Namespace) -> int:
-    from server.soak import run_load
+    from demoshape.tools.soak import run_load
 
     with contextlib.suppress(ImportError):
         import uvloop
@@ -123,7 +90,7 @@ def _bench(url: str, bots: int, seconds: float, as_json: bool) -> int:
             [
                 sys.executable,
                 "-m",
-                "server.bench",
+                "demoshape.tools.server_bench",
                 "--worker",
                 "--server",
                 url,
@@ -206,7 +173,7 @@ def _q(values: np.ndarray, q: float) -> float | None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m server.bench")
+    p = argparse.ArgumentParser(prog="python -m demoshape.tools.server_bench")
     p.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
     p.add_argument("--server", default=None)
     p.add_argument("--bots", type=int, default=100)

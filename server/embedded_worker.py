@@ -7,8 +7,8 @@ import multiprocessing
 import os
 from multiprocessing.process import BaseProcess
 
-from server.jobs.worker import worker_main
-from server.settings import Settings
+from demoshape.server.jobs.worker import worker_main
+from demoshape.server.settings import Settings
 
 log = logging.getLogger("demoshape.worker")
 
@@ -22,7 +22,7 @@ class EmbeddedWorker:
 
     def start(self) -> None:
         ctx = multiprocessing.get_context("spawn")
-        self.process = ctx.Process(target=worker_main, args=(self.settings.model_dump(), os.getpid()),
+        self.process = ctx.Process(target=worker_main, args=(self.settings.worker_config(), os.getpid()),
                                    name="demoshape-worker", daemon=True)
         self.process.start()
 

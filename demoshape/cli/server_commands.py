@@ -1,0 +1,73 @@
+"""Server subcommands: ``serve`` (the app) and ``worker`` (jobs queued in the database)."""
+
+from __future__ import annotations
+
+import argparse
+import os
+from typing import Any
+
+
+def add_commands(sub: argparse._SubParsersAction[Any]) -> None:
+    """Adds ``serve`` and ``worker``."""
+    p = sub.add_parser("serve", help="run the recording server (FastAPI on uvicorn)")
+    p.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
+    p.add_argument("--port", type=int, default=8000, help="port (default 8000)")
+    add_database_options(p, for_serve=True)
+    p.add_argument("--log-level", default=os.environ.get("DEMOSHAPE_LOG_LEVEL", "warning"),
+                   help="uvicorn's log level (default DEMOSHAPE_LOG_LEVEL or warning); tokens are always redacted")
+    p.set_defaults(run=_serve)
+
+    p = sub.add_parser("worker", help="run analyses and learning runs queued in the database (beside serve)")
+    add_database_options(p)
+    p.set_defaults(run=_worker)
+
+
+def add_database_options(p: argparse.ArgumentParser, for_serve: bool = False) -> None:
+    """``--database`` and ``--data-dir``, the same for every command that opens the database."""
+    p.add_argument(
+        "--database",
+        default=None,
+        metavar="URL",
+        help="SQLAlchemy URL; default DEMOSHAPE_DATABASE_URL or SQLite in DEMOSHAPE_DATA_DIR"
+        if for_serve else "SQLAlchemy URL (default as for serve)",
+    )
+    p.add_argument("--data-dir", default=None, help="data folder (default DEMOSHAPE_DATA_DIR or ./data)")
+
+
+def settings_from(args: argparse.Namespace) -> Any:
+    """The server's :class:`~demoshape.server.settings.Settings`, with ``--database``/``--data-dir`` applied."""
+    from demoshape.server.settings import Settings
+
+    overrides = {}
+    if getattr(args, "database", None):
+        overrides["database_url"] = args.database
+    if getattr(args, "data_dir", None):
+        overrides["data_dir"] = args.data_dir
+    return Settings(**overrides)
+
+
+def _serve(args: argparse.Namespace) -> int:
+    import uvicorn
+
+    from demoshape.server.app import create_app
+
+    settings = settings_from(args)
+    app = create_app(settings)
+    uvicorn.run(
+        app,
+        host=args.host,
+        port=args.port,
+        log_level=args.log_level,
+        ws="websockets-sansio",
+        ws_max_size=settings.max_message_bytes,
+        lifespan="on",
+        access_log=False,
+    )
+    return 0
+
+
+def _worker(args: argparse.Namespace) -> int:
+    from demoshape.server.jobs.worker import worker_main
+
+    worker_main(settings_from(args).worker_config())
+    return 0
