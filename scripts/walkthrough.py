@@ -127,11 +127,20 @@ def main() -> int:
         while (job := server.get(f"/api/jobs/{job['id']}"))["status"] not in FINISHED:
             time.sleep(0.3)
         analysis = server.get(job["links"]["analysis"])
-        summary["analysis"] = {"wall_s": round(time.monotonic() - t, 1), "status": job["status"],
-                               "demonstrations": len(analysis["params"]["episode_ids"]),
-                               "r2": {r: a["r2"] for r, a in analysis["result"]["radii"].items()}}
-        body = {"maze": "fig3", "analysis_id": analysis["id"], "demos": [5, 20, 100], "runs": args.runs,
-                "episodes": args.episodes, "seed": args.seed}
+        summary["analysis"] = {
+            "wall_s": round(time.monotonic() - t, 1),
+            "status": job["status"],
+            "demonstrations": len(analysis["params"]["episode_ids"]),
+            "r2": {r: a["r2"] for r, a in analysis["result"]["radii"].items()},
+        }
+        body = {
+            "maze": "fig3",
+            "analysis_id": analysis["id"],
+            "demos": [5, 20, 100],
+            "runs": args.runs,
+            "episodes": args.episodes,
+            "seed": args.seed,
+        }
         local, summary["run_local"] = _run_job(server, body)
     finally:
         server.stop()
@@ -147,9 +156,20 @@ def main() -> int:
             server.stop()
 
     t = time.monotonic()
-    _demoshape("reproduce", "--demos-file", str(demos_file), "--runs", str(args.runs), "--episodes",
-               str(args.episodes), "--seed", str(args.seed), "--out", str(out / "reproduce"),
-               "--quiet").check_returncode()
+    _demoshape(
+        "reproduce",
+        "--demos-file",
+        str(demos_file),
+        "--runs",
+        str(args.runs),
+        "--episodes",
+        str(args.episodes),
+        "--seed",
+        str(args.seed),
+        "--out",
+        str(out / "reproduce"),
+        "--quiet",
+    ).check_returncode()
     summary["reproduce_wall_s"] = round(time.monotonic() - t, 1)
     cli = json.loads((out / "reproduce" / "results.json").read_text())
     summary["local_equals_reproduce"] = _numbers(local) == _numbers(cli) and local["config"] == cli["config"]

@@ -92,14 +92,12 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         title="demoshape recording server",
         version="0.1.0",
         lifespan=lifespan,
-        description="Records Flappy Bird demonstrations over WebSockets (docs/protocol.md) and "
-        "serves them over REST.",
+        description="Records Flappy Bird demonstrations over WebSockets (docs/protocol.md) and serves them over REST.",
     )
     app.state.settings = settings
     errors.install(app)
     for module in (health, sessions, demonstrations, jobs):
-        app.include_router(module.router, prefix="/api", responses=errors.COMMON_RESPONSES,
-                           dependencies=[StrictQuery])
+        app.include_router(module.router, prefix="/api", responses=errors.COMMON_RESPONSES, dependencies=[StrictQuery])
     app.include_router(play_router)
     app.include_router(dashboard.api, responses=errors.COMMON_RESPONSES, dependencies=[StrictQuery])
     app.include_router(dashboard.router)

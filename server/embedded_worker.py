@@ -22,8 +22,9 @@ class EmbeddedWorker:
 
     def start(self) -> None:
         ctx = multiprocessing.get_context("spawn")
-        self.process = ctx.Process(target=worker_main, args=(self.settings.worker_config(), os.getpid()),
-                                   name="demoshape-worker", daemon=True)
+        self.process = ctx.Process(
+            target=worker_main, args=(self.settings.worker_config(), os.getpid()), name="demoshape-worker", daemon=True
+        )
         self.process.start()
 
     def alive(self) -> bool:

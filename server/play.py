@@ -264,9 +264,13 @@ class Hub:
             if conn is None or (id(conn), game_id) in told:
                 continue
             told.add((id(conn), game_id))
-            await conn.send(_error("storage_unavailable",
-                                   f"the database is unavailable: game {game_id} could not be stored past its last "
-                                   "stored episode and has ended; start a new game in a moment"))
+            await conn.send(
+                _error(
+                    "storage_unavailable",
+                    f"the database is unavailable: game {game_id} could not be stored past its last "
+                    "stored episode and has ended; start a new game in a moment",
+                )
+            )
             if lg is not None:
                 await conn.send(self._over(lg, "storage_error"))
 
@@ -287,8 +291,16 @@ class Hub:
         seed = secrets.randbits(63)
         lg = LiveGame(conn, Game(seed, self.physics), game_id)
         info = conn.session
-        self.writer.submit(data.NewGame(game_id=game_id, session_id=info.id, player_id=info.player_id,
-                                        source=info.source, seed=seed, physics=self.physics.to_dict()))
+        self.writer.submit(
+            data.NewGame(
+                game_id=game_id,
+                session_id=info.id,
+                player_id=info.player_id,
+                source=info.source,
+                seed=seed,
+                physics=self.physics.to_dict(),
+            )
+        )
         self.games[game_id] = lg
         conn.game = lg
         return lg
@@ -330,8 +342,9 @@ class Hub:
             }
         )
 
-        record = data.FinishedEpisode(game_id=game_id, episode=e, flap_ticks=flaps, n_ticks=n_ticks,
-                                      status=status, end_reason=reason)
+        record = data.FinishedEpisode(
+            game_id=game_id, episode=e, flap_ticks=flaps, n_ticks=n_ticks, status=status, end_reason=reason
+        )
         self.writer.submit(record, ack=(lg.conn, ack))
 
     def _over(self, lg: LiveGame, reason: str) -> str:
@@ -363,8 +376,12 @@ class Hub:
         await ws.accept()
         origin = ws.headers.get("origin")
         if origin is not None and not origin_allowed(origin, ws.headers.get("host"), self.allowed_origins):
-            await _refuse(ws, CLOSE_FORBIDDEN, "forbidden_origin",
-                          "pages from this origin may not play here (DEMOSHAPE_ALLOWED_ORIGINS)")
+            await _refuse(
+                ws,
+                CLOSE_FORBIDDEN,
+                "forbidden_origin",
+                "pages from this origin may not play here (DEMOSHAPE_ALLOWED_ORIGINS)",
+            )
             return
         token = ws.query_params.get("token")
         wanted = ws.query_params.get("session")
@@ -381,9 +398,7 @@ class Hub:
             await _refuse(ws, CLOSE_UNAUTHORIZED, "invalid_token", "the token belongs to no session")
             return
         if wanted is not None and wanted != info.id:
-            await _refuse(
-                ws, CLOSE_FORBIDDEN, "wrong_session", f"the token belongs to another session than {wanted!r}"
-            )
+            await _refuse(ws, CLOSE_FORBIDDEN, "wrong_session", f"the token belongs to another session than {wanted!r}")
             return
         rate = self.settings.max_messages_per_second
         conn = Connection(ws, info, rate)
@@ -476,9 +491,7 @@ class Hub:
             lg.paused = kind == "pause"
             lg.paused_at = time.monotonic()
             lg.want_flap = False
-            return _j(
-                {"type": "paused" if lg.paused else "resumed", "game_id": lg.game_id, "t": lg.game.state.t}
-            )
+            return _j({"type": "paused" if lg.paused else "resumed", "game_id": lg.game_id, "t": lg.game.state.t})
         return _error(
             "unknown_type",
             f"unknown message type {kind[:40]!r}; expected one of start, flap, pause, resume, end, ping",

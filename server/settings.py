@@ -73,9 +73,13 @@ class Settings(BaseSettings):
     def worker_config(self) -> WorkerConfig:
         """The part of these settings a job worker reads (the jobs layer knows no web settings)."""
         return WorkerConfig(
-            database_url=self.resolved_database_url(), job_threads=self.job_threads,
-            job_heartbeat_seconds=self.job_heartbeat_seconds, job_stale_seconds=self.job_stale_seconds,
-            dask_scheduler=self.dask_scheduler, dask_runs_per_task=self.dask_runs_per_task)
+            database_url=self.resolved_database_url(),
+            job_threads=self.job_threads,
+            job_heartbeat_seconds=self.job_heartbeat_seconds,
+            job_stale_seconds=self.job_stale_seconds,
+            dask_scheduler=self.dask_scheduler,
+            dask_runs_per_task=self.dask_runs_per_task,
+        )
 
     def backend(self) -> str:
         return self.resolved_database_url().split(":", 1)[0].split("+", 1)[0]

@@ -38,8 +38,11 @@ RETRY_SLEEP = 0.05
 
 
 def _is_connection_error(exc: Exception) -> bool:
-    return isinstance(exc, DBAPIError) and (exc.connection_invalidated or "OperationalError" in type(exc).__name__
-                                            or type(exc.orig).__name__ in ("OperationalError", "InterfaceError"))
+    return isinstance(exc, DBAPIError) and (
+        exc.connection_invalidated
+        or "OperationalError" in type(exc).__name__
+        or type(exc.orig).__name__ in ("OperationalError", "InterfaceError")
+    )
 
 
 def _mark_failed(db: Session, game_ids: set[str]) -> None:
@@ -72,8 +75,13 @@ class _Batch:
 
 
 class Writer:
-    def __init__(self, sessions: sessionmaker[Session], on_stored: Callable[[list[Any]], None],
-                 batch: int = 256, on_failed: Callable[[list[tuple[str, Any]]], None] | None = None) -> None:
+    def __init__(
+        self,
+        sessions: sessionmaker[Session],
+        on_stored: Callable[[list[Any]], None],
+        batch: int = 256,
+        on_failed: Callable[[list[tuple[str, Any]]], None] | None = None,
+    ) -> None:
         self._sessions = sessions
         self._on_stored = on_stored
         self._on_failed = on_failed or (lambda _: None)
@@ -145,8 +153,7 @@ class Writer:
                 break
             except Exception as exc:  # a locked or lost database: retry, then give up (or isolate the bad item)
                 lost_connection = _is_connection_error(exc)
-                log.warning("write of %d items failed (attempt %d): %s", len(items), attempt + 1,
-                            type(exc).__name__)
+                log.warning("write of %d items failed (attempt %d): %s", len(items), attempt + 1, type(exc).__name__)
                 time.sleep(RETRY_SLEEP * 2**attempt)
         else:
             if len(items) > 1 and not lost_connection:

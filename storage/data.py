@@ -148,18 +148,41 @@ def write_batch(db: Session, games: Sequence[NewGame], episodes: Sequence[Finish
     """What the live server wrote since the last batch, as a few executemany statements."""
     now = utcnow()
     if games:
-        db.execute(insert(GameRecord.__table__), [
-            {"id": g.game_id, "session_id": g.session_id, "player_id": g.player_id, "source": g.source,
-             "seed": g.seed, "physics": g.physics, "flap_ticks": [], "n_ticks": 0, "status": "playing",
-             "end_reason": None, "started_at": now, "ended_at": None} for g in games])
+        db.execute(
+            insert(GameRecord.__table__),
+            [
+                {
+                    "id": g.game_id,
+                    "session_id": g.session_id,
+                    "player_id": g.player_id,
+                    "source": g.source,
+                    "seed": g.seed,
+                    "physics": g.physics,
+                    "flap_ticks": [],
+                    "n_ticks": 0,
+                    "status": "playing",
+                    "end_reason": None,
+                    "started_at": now,
+                    "ended_at": None,
+                }
+                for g in games
+            ],
+        )
     if not episodes:
         return
     rows = []
     for f in episodes:
         e = f.episode
-        row: dict[str, Any] = {"game_id": f.game_id, "index": e.index, "success": e.success,
-                               "complete": e.complete, "length": e.length, "start_tick": e.start_tick,
-                               "window_middle": e.window_middle, "created_at": now}
+        row: dict[str, Any] = {
+            "game_id": f.game_id,
+            "index": e.index,
+            "success": e.success,
+            "complete": e.complete,
+            "length": e.length,
+            "start_tick": e.start_tick,
+            "window_middle": e.window_middle,
+            "created_at": now,
+        }
         for name in TRAJECTORY_FIELDS:
             row[name] = pack(name, getattr(e, name))
         rows.append(row)
@@ -168,17 +191,32 @@ def write_batch(db: Session, games: Sequence[NewGame], episodes: Sequence[Finish
     for f in episodes:
         latest[f.game_id] = f
     table = GameRecord.__table__
-    going = [{"gid": f.game_id, "flaps": f.flap_ticks, "n": f.n_ticks}
-             for f in latest.values() if not f.status]
-    ended = [{"gid": f.game_id, "flaps": f.flap_ticks, "n": f.n_ticks, "st": f.status, "why": f.end_reason,
-              "at": now} for f in latest.values() if f.status]
+    going = [{"gid": f.game_id, "flaps": f.flap_ticks, "n": f.n_ticks} for f in latest.values() if not f.status]
+    ended = [
+        {"gid": f.game_id, "flaps": f.flap_ticks, "n": f.n_ticks, "st": f.status, "why": f.end_reason, "at": now}
+        for f in latest.values()
+        if f.status
+    ]
     if going:
-        db.execute(update(table).where(table.c.id == bindparam("gid"))
-                   .values(flap_ticks=bindparam("flaps"), n_ticks=bindparam("n")), going)
+        db.execute(
+            update(table)
+            .where(table.c.id == bindparam("gid"))
+            .values(flap_ticks=bindparam("flaps"), n_ticks=bindparam("n")),
+            going,
+        )
     if ended:
-        db.execute(update(table).where(table.c.id == bindparam("gid"))
-                   .values(flap_ticks=bindparam("flaps"), n_ticks=bindparam("n"), status=bindparam("st"),
-                           end_reason=bindparam("why"), ended_at=bindparam("at")), ended)
+        db.execute(
+            update(table)
+            .where(table.c.id == bindparam("gid"))
+            .values(
+                flap_ticks=bindparam("flaps"),
+                n_ticks=bindparam("n"),
+                status=bindparam("st"),
+                end_reason=bindparam("why"),
+                ended_at=bindparam("at"),
+            ),
+            ended,
+        )
 
 
 def mark_interrupted(db: Session) -> int:
@@ -216,9 +254,7 @@ class DemoFilter:
 
 
 def _filtered(stmt: Select[Any], f: DemoFilter) -> Select[Any]:
-    stmt = stmt.join(GameRecord, EpisodeRecord.game_id == GameRecord.id).join(
-        Player, GameRecord.player_id == Player.id
-    )
+    stmt = stmt.join(GameRecord, EpisodeRecord.game_id == GameRecord.id).join(Player, GameRecord.player_id == Player.id)
     if f.player is not None:
         stmt = stmt.where(Player.name == f.player)
     if f.success is not None:
@@ -274,9 +310,7 @@ def get_demonstration(db: Session, game_id: str, index: int) -> tuple[EpisodeRec
 
 
 def delete_demonstration(db: Session, game_id: str, index: int) -> bool:
-    result = db.execute(
-        delete(EpisodeRecord).where(EpisodeRecord.game_id == game_id, EpisodeRecord.index == index)
-    )
+    result = db.execute(delete(EpisodeRecord).where(EpisodeRecord.game_id == game_id, EpisodeRecord.index == index))
     return bool(result.rowcount)  # type: ignore[attr-defined]
 
 
@@ -396,11 +430,9 @@ def demonstrations_by_ids(db: Session, ids: Sequence[str]) -> list[Demonstration
     wanted = [p for p in (split_episode_id(i) for i in ids) if p is not None]
     found: dict[tuple[str, int], Demonstration] = {}
     for start in range(0, len(wanted), 500):
-        chunk = wanted[start:start + 500]
+        chunk = wanted[start : start + 500]
         games = {g for g, _ in chunk}
-        stmt = _filtered(select(EpisodeRecord, GameRecord, Player.name), DemoFilter()).where(
-            GameRecord.id.in_(games)
-        )
+        stmt = _filtered(select(EpisodeRecord, GameRecord, Player.name), DemoFilter()).where(GameRecord.id.in_(games))
         keys = set(chunk)
         for e, g, name in db.execute(stmt):
             if (g.id, e.index) in keys:

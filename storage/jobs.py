@@ -22,10 +22,26 @@ def new_id() -> str:
     return uuid.uuid4().hex
 
 
-def create_job(db: Session, *, kind: str, params: dict[str, Any], total: int,
-               idempotency_key: str | None = None, job_id: str | None = None) -> Job:
-    job = Job(id=job_id or new_id(), kind=kind, status="queued", params=params, total=total, done=0,
-              attempts=0, cancel_requested=False, idempotency_key=idempotency_key)
+def create_job(
+    db: Session,
+    *,
+    kind: str,
+    params: dict[str, Any],
+    total: int,
+    idempotency_key: str | None = None,
+    job_id: str | None = None,
+) -> Job:
+    job = Job(
+        id=job_id or new_id(),
+        kind=kind,
+        status="queued",
+        params=params,
+        total=total,
+        done=0,
+        attempts=0,
+        cancel_requested=False,
+        idempotency_key=idempotency_key,
+    )
     db.add(job)
     db.flush()
     return job
@@ -39,8 +55,9 @@ def get_job(db: Session, job_id: str) -> Job | None:
     return db.get(Job, job_id)
 
 
-def list_jobs(db: Session, *, status: str | None = None, kind: str | None = None, limit: int = 50,
-              offset: int = 0) -> tuple[int, list[Job]]:
+def list_jobs(
+    db: Session, *, status: str | None = None, kind: str | None = None, limit: int = 50, offset: int = 0
+) -> tuple[int, list[Job]]:
     stmt = select(Job)
     count = select(func.count(Job.id))
     if status is not None:
@@ -91,17 +108,24 @@ def heartbeat(db: Session, job_id: str, worker: str, done: int, stage: str | Non
     """
     below_total = case((Job.total - 1 < done, Job.total - 1), else_=done)
     result = db.execute(
-        update(Job).where(_ours(job_id, worker))
-        .values(done=case((Job.done < below_total, below_total), else_=Job.done), stage=stage,
-                heartbeat_at=utcnow())
+        update(Job)
+        .where(_ours(job_id, worker))
+        .values(done=case((Job.done < below_total, below_total), else_=Job.done), stage=stage, heartbeat_at=utcnow())
     )
     if result.rowcount != 1:  # type: ignore[attr-defined]
         return False, False
     return True, bool(db.scalar(select(Job.cancel_requested).where(Job.id == job_id)))
 
 
-def finish(db: Session, job_id: str, worker: str, status: str, *, error: str | None = None,
-           result: dict[str, Any] | None = None) -> bool:
+def finish(
+    db: Session,
+    job_id: str,
+    worker: str,
+    status: str,
+    *,
+    error: str | None = None,
+    result: dict[str, Any] | None = None,
+) -> bool:
     """End a job this worker runs: ``succeeded`` sets done = total in the same transaction."""
     if status not in FINISHED_STATUSES:
         raise ValueError(f"not a final status: {status}")
@@ -119,8 +143,9 @@ def release(db: Session, job_id: str, worker: str) -> bool:
 
 def request_cancel(db: Session, job_id: str) -> Job | None:
     """A queued job is cancelled at once; a running one when its worker next looks (within a heartbeat)."""
-    queued = db.execute(update(Job).where(Job.id == job_id, Job.status == "queued")
-                        .values(status="cancelled", finished_at=utcnow()))
+    queued = db.execute(
+        update(Job).where(Job.id == job_id, Job.status == "queued").values(status="cancelled", finished_at=utcnow())
+    )
     if queued.rowcount != 1:  # type: ignore[attr-defined]
         db.execute(update(Job).where(Job.id == job_id, Job.status == "running").values(cancel_requested=True))
     job = db.get(Job, job_id)
@@ -156,8 +181,7 @@ def list_analyses(db: Session, limit: int = 50, offset: int = 0) -> tuple[int, l
     return int(db.scalar(select(func.count(Analysis.id))) or 0), list(rows)
 
 
-def create_run(db: Session, *, name: str, params: dict[str, Any], analysis_id: str | None,
-               job_id: str | None) -> Run:
+def create_run(db: Session, *, name: str, params: dict[str, Any], analysis_id: str | None, job_id: str | None) -> Run:
     row = Run(id=new_id(), name=name, params=params, analysis_id=analysis_id, job_id=job_id)
     db.add(row)
     db.flush()

@@ -37,10 +37,16 @@ LAYERS = {
     "presentation": _layer("demoshape.presentation", "core", "numpy plotly"),
     "protocol": _layer("demoshape.protocol", "", "orjson"),
     "jobs": _layer("demoshape.server.jobs", "core storage", "numpy sqlalchemy distributed"),
-    "server": _layer("demoshape.server", "core storage presentation protocol jobs",
-                     "numpy fastapi starlette pydantic pydantic_settings sqlalchemy orjson plotly"),
-    "tools": _layer("demoshape.tools", "core storage protocol server",
-                    "numpy httpx websockets orjson tqdm numba sqlalchemy distributed uvloop"),
+    "server": _layer(
+        "demoshape.server",
+        "core storage presentation protocol jobs",
+        "numpy fastapi starlette pydantic pydantic_settings sqlalchemy orjson plotly",
+    ),
+    "tools": _layer(
+        "demoshape.tools",
+        "core storage protocol server",
+        "numpy httpx websockets orjson tqdm numba sqlalchemy distributed uvloop",
+    ),
     "cli": _layer("demoshape.cli", "core storage presentation protocol jobs server tools", None),
     "package": _layer("demoshape", "", ""),
 }
@@ -61,8 +67,10 @@ MODULES = _modules()
 
 
 def layer_of(module: str) -> str:
-    best = max((name for name, layer in LAYERS.items() if module == layer.prefix or
-                module.startswith(layer.prefix + ".")), key=lambda n: len(LAYERS[n].prefix))
+    best = max(
+        (name for name, layer in LAYERS.items() if module == layer.prefix or module.startswith(layer.prefix + ".")),
+        key=lambda n: len(LAYERS[n].prefix),
+    )
     return best
 
 
@@ -119,12 +127,20 @@ def test_each_layer_imports_only_what_the_matrix_allows(name: str) -> None:
             elif top == "demoshape":
                 other = layer_of(target)
                 if other != name and other not in layer.may_import:
-                    bad.append(f"{_where(module, line)} imports {target} (layer {other!r}); "
-                               f"{name!r} may import only {sorted(layer.may_import) or 'no other layer'}")
-            elif top not in stdlib and top != "__future__" and layer.third_party is not None \
-                    and top not in layer.third_party:
-                bad.append(f"{_where(module, line)} imports {top!r}; {name!r} may use only "
-                           f"{sorted(layer.third_party) or 'the standard library'}")
+                    bad.append(
+                        f"{_where(module, line)} imports {target} (layer {other!r}); "
+                        f"{name!r} may import only {sorted(layer.may_import) or 'no other layer'}"
+                    )
+            elif (
+                top not in stdlib
+                and top != "__future__"
+                and layer.third_party is not None
+                and top not in layer.third_party
+            ):
+                bad.append(
+                    f"{_where(module, line)} imports {top!r}; {name!r} may use only "
+                    f"{sorted(layer.third_party) or 'the standard library'}"
+                )
     assert not bad, "\n".join(bad)
 
 
@@ -132,10 +148,18 @@ def test_no_generic_top_level_imports_in_tests_and_scripts() -> None:
     bad = []
     for path in [*ROOT.joinpath("tests").rglob("*.py"), *ROOT.joinpath("scripts").glob("*.py")]:
         for node in ast.walk(ast.parse(path.read_text())):
-            names = [a.name for a in node.names] if isinstance(node, ast.Import) else \
-                [node.module or ""] if isinstance(node, ast.ImportFrom) and not node.level else []
-            bad += [f"{path.relative_to(ROOT)}:{node.lineno} imports {n!r}" for n in names
-                    if n.split(".")[0] in ("server", "storage")]
+            names = (
+                [a.name for a in node.names]
+                if isinstance(node, ast.Import)
+                else [node.module or ""]
+                if isinstance(node, ast.ImportFrom) and not node.level
+                else []
+            )
+            bad += [
+                f"{path.relative_to(ROOT)}:{node.lineno} imports {n!r}"
+                for n in names
+                if n.split(".")[0] in ("server", "storage")
+            ]
     assert not bad, "\n".join(bad)
 
 
@@ -157,7 +181,7 @@ def find_cycle(graph: dict[str, set[str]]) -> list[str] | None:
                 continue
             nxt = todo.pop()
             if state.get(nxt) == 1:
-                return [*path[path.index(nxt):], nxt]
+                return [*path[path.index(nxt) :], nxt]
             if not state.get(nxt):
                 state[nxt] = 1
                 path.append(nxt)

@@ -13,8 +13,11 @@ def add_commands(sub: argparse._SubParsersAction[Any]) -> None:
     p.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
     p.add_argument("--port", type=int, default=8000, help="port (default 8000)")
     add_database_options(p, for_serve=True)
-    p.add_argument("--log-level", default=os.environ.get("DEMOSHAPE_LOG_LEVEL", "warning"),
-                   help="uvicorn's log level (default DEMOSHAPE_LOG_LEVEL or warning); tokens are always redacted")
+    p.add_argument(
+        "--log-level",
+        default=os.environ.get("DEMOSHAPE_LOG_LEVEL", "warning"),
+        help="uvicorn's log level (default DEMOSHAPE_LOG_LEVEL or warning); tokens are always redacted",
+    )
     p.set_defaults(run=_serve)
 
     p = sub.add_parser("worker", help="run analyses and learning runs queued in the database (beside serve)")
@@ -29,7 +32,8 @@ def add_database_options(p: argparse.ArgumentParser, for_serve: bool = False) ->
         default=None,
         metavar="URL",
         help="SQLAlchemy URL; default DEMOSHAPE_DATABASE_URL or SQLite in DEMOSHAPE_DATA_DIR"
-        if for_serve else "SQLAlchemy URL (default as for serve)",
+        if for_serve
+        else "SQLAlchemy URL (default as for serve)",
     )
     p.add_argument("--data-dir", default=None, help="data folder (default DEMOSHAPE_DATA_DIR or ./data)")
 

@@ -78,11 +78,22 @@ def _reproduce(args: argparse.Namespace) -> int:
         maze.load(args.maze)
         demos = demos_format.read(args.demos_file) if args.demos_file else None
         config = StudyConfig(
-            maze=args.maze, demos=args.demos, radii=args.radii, conditions=args.conditions,
-            learning=LearningSettings(runs=args.runs, episodes=args.episodes, alpha=args.alpha,
-                                      gamma=args.gamma, epsilon=args.epsilon, seed=args.seed),
-            value_scale=ValueScale(scale=args.scale, offset=args.offset), beacon_seed=args.beacon_seed,
-            demo_seed=args.seed)
+            maze=args.maze,
+            demos=args.demos,
+            radii=args.radii,
+            conditions=args.conditions,
+            learning=LearningSettings(
+                runs=args.runs,
+                episodes=args.episodes,
+                alpha=args.alpha,
+                gamma=args.gamma,
+                epsilon=args.epsilon,
+                seed=args.seed,
+            ),
+            value_scale=ValueScale(scale=args.scale, offset=args.offset),
+            beacon_seed=args.beacon_seed,
+            demo_seed=args.seed,
+        )
     except (OSError, ValueError) as exc:
         return _fail(str(exc))
     out = Path(args.out)
@@ -113,8 +124,9 @@ def _reproduce(args: argparse.Namespace) -> int:
     demo_docs = [d.to_json() for d in result.demos if d.success]
     (out / "report.html").write_text(report.build(doc, demo_docs, analyses), encoding="utf-8")
     _print_summary(doc)
-    print(f"wrote {out / 'results.json'}, {out / 'report.html'}, {out / 'demos.jsonl'} "
-          f"in {doc['timing']['wall_s']:.1f} s")
+    print(
+        f"wrote {out / 'results.json'}, {out / 'report.html'}, {out / 'demos.jsonl'} in {doc['timing']['wall_s']:.1f} s"
+    )
     return 0
 
 
@@ -141,6 +153,8 @@ def _analyze(args: argparse.Namespace) -> int:
     out.mkdir(parents=True, exist_ok=True)
     doc = result.to_dict()
     (out / "analysis.json").write_text(json.dumps(doc))
-    print(f"{result.demos} successful demonstrations, radius {args.radius:g}: "
-          f"coefficients {[round(b, 4) for b in doc['coefficients']]}, R^2 {result.model.r2:.4f}")
+    print(
+        f"{result.demos} successful demonstrations, radius {args.radius:g}: "
+        f"coefficients {[round(b, 4) for b in doc['coefficients']]}, R^2 {result.model.r2:.4f}"
+    )
     return 0

@@ -23,8 +23,9 @@ def add_commands(sub: argparse._SubParsersAction[Any]) -> None:
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.set_defaults(run=_bot)
 
-    p = sub.add_parser("soak", help="K bot players (some misbehaving) for T minutes; tick rate, latency, "
-                       "memory, reconciliation")
+    p = sub.add_parser(
+        "soak", help="K bot players (some misbehaving) for T minutes; tick rate, latency, memory, reconciliation"
+    )
     p.add_argument("--players", type=int, default=200)
     p.add_argument("--minutes", type=float, default=10.0)
     p.add_argument("--misbehaving", type=float, default=0.1)
@@ -59,8 +60,16 @@ def _bot(args: argparse.Namespace) -> int:
 def _soak(args: argparse.Namespace) -> int:
     from demoshape.tools.soak import main
 
-    argv = ["--players", str(args.players), "--minutes", str(args.minutes), "--misbehaving", str(args.misbehaving),
-            "--seed", str(args.seed)]
+    argv = [
+        "--players",
+        str(args.players),
+        "--minutes",
+        str(args.minutes),
+        "--misbehaving",
+        str(args.misbehaving),
+        "--seed",
+        str(args.seed),
+    ]
     for name in ("warmup", "server", "database", "server_pid"):
         if getattr(args, name) is not None:
             argv += [f"--{name.replace('_', '-')}", str(getattr(args, name))]
@@ -87,10 +96,16 @@ def _bench(args: argparse.Namespace) -> int:
         q, v = figures["qlearning"], figures["visits"]
         print(f"machine: {os.cpu_count()} cores; maze {q['maze']}")
         print(f"Q-learning kernel, one core : {q['kernel_steps_per_s'] / 1e6:8.1f} M agent-steps/s")
-        print(f"Q-learning kernel, all cores: {q['parallel_steps_per_s'] / 1e6:8.1f} M agent-steps/s "
-              f"({q['parallel_speedup']:.2f}x one core, {q['threads']} threads)")
-        print(f"pure-Python loop            : {q['python_steps_per_s'] / 1e6:8.3f} M agent-steps/s "
-              f"(kernel = {q['kernel_vs_python']:.0f}x Python)")
-        print(f"visit counting, radius {v['radius']:g}   : {v['visits_per_s'] / 1e6:8.1f} M visits/s "
-              f"({v['vs_brute']:.0f}x the brute force)")
+        print(
+            f"Q-learning kernel, all cores: {q['parallel_steps_per_s'] / 1e6:8.1f} M agent-steps/s "
+            f"({q['parallel_speedup']:.2f}x one core, {q['threads']} threads)"
+        )
+        print(
+            f"pure-Python loop            : {q['python_steps_per_s'] / 1e6:8.3f} M agent-steps/s "
+            f"(kernel = {q['kernel_vs_python']:.0f}x Python)"
+        )
+        print(
+            f"visit counting, radius {v['radius']:g}   : {v['visits_per_s'] / 1e6:8.1f} M visits/s "
+            f"({v['vs_brute']:.0f}x the brute force)"
+        )
     return 0

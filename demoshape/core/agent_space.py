@@ -35,8 +35,13 @@ class AgentSpace:
         return self.beacons.tolist()
 
 
-def beacons_around(goal: tuple[float, float], near_goal: tuple[float, float], low: tuple[float, float],
-                   high: tuple[float, float], seed: int) -> AgentSpace:
+def beacons_around(
+    goal: tuple[float, float],
+    near_goal: tuple[float, float],
+    low: tuple[float, float],
+    high: tuple[float, float],
+    seed: int,
+) -> AgentSpace:
     """Four beacons at seeded uniform positions in the box ``[low, high]`` and the 5th at ``goal + near_goal``.
 
     The positions are integer so that a beacon sits on a state (or a cell) of its task.

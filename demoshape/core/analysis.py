@@ -40,9 +40,13 @@ class Analysis:
 
     def to_dict(self) -> dict[str, object]:
         return {
-            "demos": self.demos, "radius": self.radius, "domain": self.domain.to_dict(),
-            "counts": self.counts.tolist(), "beacons": self.agent_space.to_list(),
-            "coefficients": self.model.coefficients.tolist(), "r2": self.model.r2,
+            "demos": self.demos,
+            "radius": self.radius,
+            "domain": self.domain.to_dict(),
+            "counts": self.counts.tolist(),
+            "beacons": self.agent_space.to_list(),
+            "coefficients": self.model.coefficients.tolist(),
+            "r2": self.model.r2,
             "episode_ids": list(self.episode_ids),
         }
 
@@ -51,8 +55,9 @@ def successful(demos: Sequence[Demonstration]) -> list[Demonstration]:
     return [d for d in demos if d.success]
 
 
-def analyze(demos: Sequence[Demonstration], radius: float, physics: Physics | None = None,
-            beacon_seed: int = 0) -> Analysis:
+def analyze(
+    demos: Sequence[Demonstration], radius: float, physics: Physics | None = None, beacon_seed: int = 0
+) -> Analysis:
     """Count the successful demonstrations' visits within ``radius`` and fit L to them (eq. 11)."""
     used = successful(demos)
     if not used:

@@ -60,12 +60,12 @@ class Demonstrator:
 
 
 def view_of(game: Game) -> View:
-    return View(y=game.state.y, v=game.state.v, window_middle=game.course.window_middle(game.tube),
-                tube=game.tube)
+    return View(y=game.state.y, v=game.state.v, window_middle=game.course.window_middle(game.tube), tube=game.tube)
 
 
-def play(seed: int, player_seed: int, skill: Skill | None = None, physics: Physics | None = None,
-         max_ticks: int = 100_000) -> Game:
+def play(
+    seed: int, player_seed: int, skill: Skill | None = None, physics: Physics | None = None, max_ticks: int = 100_000
+) -> Game:
     """One whole game by the demonstrator; cut at ``max_ticks`` (its last episode then incomplete)."""
     game = Game(seed, physics)
     player = Demonstrator(player_seed, skill, game.physics)

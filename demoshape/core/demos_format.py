@@ -54,9 +54,15 @@ class Demonstration:
 
     def to_json(self) -> dict[str, Any]:
         out: dict[str, Any] = {
-            "episode_id": self.episode_id, "game_id": self.game_id, "player": self.player,
-            "source": self.source, "success": self.success, "physics": self.physics.to_dict(),
-            "seed": self.seed, "episode_index": self.episode_index, "complete": self.complete,
+            "episode_id": self.episode_id,
+            "game_id": self.game_id,
+            "player": self.player,
+            "source": self.source,
+            "success": self.success,
+            "physics": self.physics.to_dict(),
+            "seed": self.seed,
+            "episode_index": self.episode_index,
+            "complete": self.complete,
         }
         for name in TRAJECTORY_FIELDS:
             values = self.arrays[name]
@@ -69,13 +75,23 @@ def from_game(game: Game, game_id: str, player: str, source: str) -> list[Demons
     return [from_episode(e, game.seed, game.physics, game_id, player, source) for e in game.episodes]
 
 
-def from_episode(e: Episode, seed: int, physics: Physics, game_id: str, player: str,
-                 source: str) -> Demonstration:
-    arrays = {name: np.asarray(values, dtype=np.int64 if name in _INT_FIELDS else float)
-              for name, values in e.arrays().items()}
-    return Demonstration(episode_id=f"{game_id}:{e.index}", game_id=game_id, player=player, source=source,
-                         success=e.success, physics=physics, seed=seed, arrays=arrays,
-                         episode_index=e.index, complete=e.complete)
+def from_episode(e: Episode, seed: int, physics: Physics, game_id: str, player: str, source: str) -> Demonstration:
+    arrays = {
+        name: np.asarray(values, dtype=np.int64 if name in _INT_FIELDS else float)
+        for name, values in e.arrays().items()
+    }
+    return Demonstration(
+        episode_id=f"{game_id}:{e.index}",
+        game_id=game_id,
+        player=player,
+        source=source,
+        success=e.success,
+        physics=physics,
+        seed=seed,
+        arrays=arrays,
+        episode_index=e.index,
+        complete=e.complete,
+    )
 
 
 def dumps(demos: Iterable[Demonstration]) -> str:
@@ -146,8 +162,18 @@ def parse_line(raw: str, line: int) -> Demonstration:
         raise DemosFormatError(line, "episode_index", "expected a non-negative integer")
     if not isinstance(complete, bool):
         raise DemosFormatError(line, "complete", "expected true or false")
-    return Demonstration(episode_id=episode_id, game_id=game_id, player=player, source=source, success=success,
-                         physics=physics, seed=seed, arrays=arrays, episode_index=index, complete=complete)
+    return Demonstration(
+        episode_id=episode_id,
+        game_id=game_id,
+        player=player,
+        source=source,
+        success=success,
+        physics=physics,
+        seed=seed,
+        arrays=arrays,
+        episode_index=index,
+        complete=complete,
+    )
 
 
 def iter_lines(text: str) -> Iterator[tuple[int, str]]:

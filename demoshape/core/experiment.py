@@ -100,8 +100,10 @@ class BlockResult:
 def blocks(maze: Maze, condition: Condition, settings: LearningSettings, runs_per_block: int) -> list[RunBlock]:
     """The condition's runs cut into blocks of at most ``runs_per_block``."""
     size = max(1, runs_per_block)
-    return [RunBlock(maze, condition, settings, first, min(size, settings.runs - first))
-            for first in range(0, settings.runs, size)]
+    return [
+        RunBlock(maze, condition, settings, first, min(size, settings.runs - first))
+        for first in range(0, settings.runs, size)
+    ]
 
 
 def run_block(block: RunBlock, progress: Progress | None = None, parallel: bool = True) -> BlockResult:
@@ -110,23 +112,36 @@ def run_block(block: RunBlock, progress: Progress | None = None, parallel: bool 
     nxt, rew, terminal = maze.tables()
     start = start_for(block.condition.kind, maze, block.condition.values, settings.gamma)
     q = np.repeat(start.q[None, :, :], block.count, axis=0)
-    rng = qlearning.seed_states(settings.seed, block.first + block.count)[block.first:].copy()
+    rng = qlearning.seed_states(settings.seed, block.first + block.count)[block.first :].copy()
     returns = np.zeros((block.count, settings.episodes))
     steps = np.zeros((block.count, settings.episodes), dtype=np.int64)
     began = time.perf_counter()
     done = 0
     while done < settings.episodes:
         n = min(settings.block, settings.episodes - done)
-        r, s = qlearning.learn(q, rng, nxt, rew, terminal, start.potential, maze.index(maze.start),
-                               settings.alpha, settings.gamma, settings.epsilon, n, settings.max_steps,
-                               parallel=parallel)
-        returns[:, done:done + n] = r
-        steps[:, done:done + n] = s
+        r, s = qlearning.learn(
+            q,
+            rng,
+            nxt,
+            rew,
+            terminal,
+            start.potential,
+            maze.index(maze.start),
+            settings.alpha,
+            settings.gamma,
+            settings.epsilon,
+            n,
+            settings.max_steps,
+            parallel=parallel,
+        )
+        returns[:, done : done + n] = r
+        steps[:, done : done + n] = s
         done += n
         if progress:
             progress(done * block.count, settings.episodes * block.count)
-    greedy = np.array([qlearning.greedy_return(q[i], nxt, rew, terminal, maze.index(maze.start))
-                       for i in range(block.count)])
+    greedy = np.array(
+        [qlearning.greedy_return(q[i], nxt, rew, terminal, maze.index(maze.start)) for i in range(block.count)]
+    )
     return BlockResult(block.first, returns, steps, greedy, q.sum(axis=0), time.perf_counter() - began)
 
 
@@ -137,14 +152,24 @@ def merge(condition: Condition, settings: LearningSettings, parts: list[BlockRes
     if covered != list(range(settings.runs)):
         raise ValueError(f"blocks cover runs {covered}, expected 0..{settings.runs - 1}")
     steps = np.vstack([b.steps for b in parts])
-    return ConditionResult(condition, np.vstack([b.returns for b in parts]), steps,
-                           np.concatenate([b.greedy for b in parts]),
-                           sum(b.q_sum for b in parts) / settings.runs, sum(b.wall_s for b in parts),
-                           int((steps >= settings.max_steps).sum()))
+    return ConditionResult(
+        condition,
+        np.vstack([b.returns for b in parts]),
+        steps,
+        np.concatenate([b.greedy for b in parts]),
+        sum(b.q_sum for b in parts) / settings.runs,
+        sum(b.wall_s for b in parts),
+        int((steps >= settings.max_steps).sum()),
+    )
 
 
-def run_condition(maze: Maze, condition: Condition, settings: LearningSettings,
-                  progress: Progress | None = None, parallel: bool = True) -> ConditionResult:
+def run_condition(
+    maze: Maze,
+    condition: Condition,
+    settings: LearningSettings,
+    progress: Progress | None = None,
+    parallel: bool = True,
+) -> ConditionResult:
     """All runs of a condition in this process (the parallel kernel spreads them over the cores)."""
     block = RunBlock(maze, condition, settings, 0, settings.runs)
     return merge(condition, settings, [run_block(block, progress, parallel)])

@@ -232,8 +232,9 @@ class Game:
         return self._finish(success=False)
 
     def _new_episode(self) -> Episode:
-        return Episode(index=self.tube, success=False, complete=True,
-                       window_middle=self.course.window_middle(self.tube))
+        return Episode(
+            index=self.tube, success=False, complete=True, window_middle=self.course.window_middle(self.tube)
+        )
 
     def _record(self, s: BirdState) -> None:
         e = self._current

@@ -108,8 +108,12 @@ class Maze:
             r, c = queue.popleft()
             for dr, dc in ACTIONS:
                 nb = (r + dr, c + dc)
-                if (0 <= nb[0] < self.rows and 0 <= nb[1] < self.cols and nb not in dist
-                        and self.kind(nb) not in (WALL, CLIFF)):
+                if (
+                    0 <= nb[0] < self.rows
+                    and 0 <= nb[1] < self.cols
+                    and nb not in dist
+                    and self.kind(nb) not in (WALL, CLIFF)
+                ):
                     dist[nb] = dist[(r, c)] + 1
                     queue.append(nb)
         return dist
@@ -145,8 +149,10 @@ def parse(text: str, name: str = "layout", beacon_seed: int = 0) -> Maze:
                 raise LayoutError(f"{where}: unknown character {ch!r}; expected one of . C W S G 1-5")
             if ch in START + GOAL + BEACON_CHARS:
                 if ch in found:
-                    raise LayoutError(f"{where}: a second {ch!r} (the first is at line "
-                                      f"{lines[found[ch][0]]}, column {found[ch][1] + 1})")
+                    raise LayoutError(
+                        f"{where}: a second {ch!r} (the first is at line "
+                        f"{lines[found[ch][0]]}, column {found[ch][1] + 1})"
+                    )
                 found[ch] = (row, col)
     for ch, what in ((START, "start"), (GOAL, "goal")):
         if ch not in found:
@@ -164,8 +170,10 @@ def parse(text: str, name: str = "layout", beacon_seed: int = 0) -> Maze:
         space = beacons_around(goal, near, (0, 0), (rows - 1, cols - 1), beacon_seed)
     maze = Maze(name=name, grid=tuple(grid), start=start, goal=goal, agent_space=space)
     if goal not in maze._distances_from_start():
-        raise LayoutError(f"{name}: line {lines[goal[0]]}, column {goal[1] + 1}: the goal cannot be reached "
-                          "from the start without crossing walls or cliffs")
+        raise LayoutError(
+            f"{name}: line {lines[goal[0]]}, column {goal[1] + 1}: the goal cannot be reached "
+            "from the start without crossing walls or cliffs"
+        )
     return maze
 
 

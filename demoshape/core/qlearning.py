@@ -58,8 +58,9 @@ def seed_states(seed: int, runs: int) -> np.ndarray:
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _episodes(q, rng, run, nxt, rew, goal, potential, shaped, start, alpha, gamma, epsilon,
-              n_episodes, max_steps, returns, steps):  # pragma: no cover - compiled
+def _episodes(
+    q, rng, run, nxt, rew, goal, potential, shaped, start, alpha, gamma, epsilon, n_episodes, max_steps, returns, steps
+):  # pragma: no cover - compiled
     state = rng[run]
     for e in range(n_episodes):
         s = start
@@ -116,16 +117,45 @@ def _episodes(q, rng, run, nxt, rew, goal, potential, shaped, start, alpha, gamm
 
 
 @njit(cache=True, parallel=True)
-def _episodes_parallel(q, rng, nxt, rew, goal, potential, shaped, start, alpha, gamma, epsilon,
-                       n_episodes, max_steps, returns, steps):  # pragma: no cover - compiled
+def _episodes_parallel(
+    q, rng, nxt, rew, goal, potential, shaped, start, alpha, gamma, epsilon, n_episodes, max_steps, returns, steps
+):  # pragma: no cover - compiled
     for run in prange(q.shape[0]):
-        _episodes(q[run], rng, run, nxt, rew, goal, potential, shaped, start, alpha, gamma, epsilon,
-                  n_episodes, max_steps, returns[run], steps[run])
+        _episodes(
+            q[run],
+            rng,
+            run,
+            nxt,
+            rew,
+            goal,
+            potential,
+            shaped,
+            start,
+            alpha,
+            gamma,
+            epsilon,
+            n_episodes,
+            max_steps,
+            returns[run],
+            steps[run],
+        )
 
 
-def learn(q: np.ndarray, rng: np.ndarray, nxt: np.ndarray, rew: np.ndarray, terminal: np.ndarray,
-          potential: np.ndarray | None, start: int, alpha: float, gamma: float, epsilon: float,
-          n_episodes: int, max_steps: int, parallel: bool = True) -> tuple[np.ndarray, np.ndarray]:
+def learn(
+    q: np.ndarray,
+    rng: np.ndarray,
+    nxt: np.ndarray,
+    rew: np.ndarray,
+    terminal: np.ndarray,
+    potential: np.ndarray | None,
+    start: int,
+    alpha: float,
+    gamma: float,
+    epsilon: float,
+    n_episodes: int,
+    max_steps: int,
+    parallel: bool = True,
+) -> tuple[np.ndarray, np.ndarray]:
     """Continue ``q.shape[0]`` independent runs for ``n_episodes`` episodes each, in place.
 
     ``q`` is ``(runs, states, 4)`` and ``rng`` ``(runs,)`` generator states; both carry over between calls, so
@@ -142,12 +172,29 @@ def learn(q: np.ndarray, rng: np.ndarray, nxt: np.ndarray, rew: np.ndarray, term
         raise ValueError(f"the kernel expects exactly one goal state, got {len(goals)}")
     goal = int(goals[0])
     if parallel:
-        _episodes_parallel(q, rng, nxt, rew, goal, phi, shaped, start, alpha, gamma, epsilon, n_episodes,
-                           max_steps, returns, steps)
+        _episodes_parallel(
+            q, rng, nxt, rew, goal, phi, shaped, start, alpha, gamma, epsilon, n_episodes, max_steps, returns, steps
+        )
     else:
         for run in range(runs):
-            _episodes(q[run], rng, run, nxt, rew, goal, phi, shaped, start, alpha, gamma, epsilon,
-                      n_episodes, max_steps, returns[run], steps[run])
+            _episodes(
+                q[run],
+                rng,
+                run,
+                nxt,
+                rew,
+                goal,
+                phi,
+                shaped,
+                start,
+                alpha,
+                gamma,
+                epsilon,
+                n_episodes,
+                max_steps,
+                returns[run],
+                steps[run],
+            )
     return returns, steps
 
 
@@ -180,9 +227,20 @@ def set_threads(n: int | None) -> None:
 _M64 = (1 << 64) - 1
 
 
-def learn_python(q: list[list[float]], seed_state: int, nxt: list[list[int]], rew: list[list[float]],
-                 goal: int, potential: list[float] | None, start: int, alpha: float, gamma: float,
-                 epsilon: float, n_episodes: int, max_steps: int) -> tuple[list[float], list[int], int]:
+def learn_python(
+    q: list[list[float]],
+    seed_state: int,
+    nxt: list[list[int]],
+    rew: list[list[float]],
+    goal: int,
+    potential: list[float] | None,
+    start: int,
+    alpha: float,
+    gamma: float,
+    epsilon: float,
+    n_episodes: int,
+    max_steps: int,
+) -> tuple[list[float], list[int], int]:
     """The same algorithm as a plain Python loop, with the same generator: the reference for the kernel.
 
     Given the kernel's generator state it makes the same draws and the same floating-point operations, so it

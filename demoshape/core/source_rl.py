@@ -30,8 +30,28 @@ def counting_domain(physics: Physics) -> Domain:
 
 
 @njit(cache=True)
-def _learn(q, visits, rng, n_ticks, g, flap_v, height, radius, spacing, first, width, window, mid_lo, mid_hi,
-           start_y, v_min, alpha, gamma, epsilon, half):  # pragma: no cover - compiled
+def _learn(
+    q,
+    visits,
+    rng,
+    n_ticks,
+    g,
+    flap_v,
+    height,
+    radius,
+    spacing,
+    first,
+    width,
+    window,
+    mid_lo,
+    mid_hi,
+    start_y,
+    v_min,
+    alpha,
+    gamma,
+    epsilon,
+    half,
+):  # pragma: no cover - compiled
     n_v = q.shape[2]
     state = rng[0]
     y = start_y
@@ -78,8 +98,14 @@ def _learn(q, visits, rng, n_ticks, g, flap_v, height, radius, spacing, first, w
     rng[0] = state
 
 
-def state_values(physics: Physics, ticks: int = 3_000_000, seed: int = 0, alpha: float = 0.1,
-                 gamma: float = 0.99, epsilon: float = 0.05) -> tuple[np.ndarray, np.ndarray]:
+def state_values(
+    physics: Physics,
+    ticks: int = 3_000_000,
+    seed: int = 0,
+    alpha: float = 0.1,
+    gamma: float = 0.99,
+    epsilon: float = 0.05,
+) -> tuple[np.ndarray, np.ndarray]:
     """Learn the source task for ``ticks`` ticks; return V over the counting domain and the visit mask.
 
     Both are indexed ``[dx, dy - y_min]`` like :func:`demoshape.core.visits.count_visits`.
@@ -91,10 +117,28 @@ def state_values(physics: Physics, ticks: int = 3_000_000, seed: int = 0, alpha:
     nx, ny = domain.shape
     q = np.zeros((nx, ny, n_v, 2))
     visits = np.zeros((nx, ny, n_v), dtype=np.int64)
-    _learn(q, visits, seed_states(seed, 1), ticks, physics.gravity, physics.flap_velocity, physics.height,
-           physics.bird_radius, physics.tube_spacing, physics.first_tube, physics.tube_width, physics.window,
-           physics.window_middle_min, physics.window_middle_max, physics.start_y, v_min, alpha, gamma,
-           epsilon, half)
+    _learn(
+        q,
+        visits,
+        seed_states(seed, 1),
+        ticks,
+        physics.gravity,
+        physics.flap_velocity,
+        physics.height,
+        physics.bird_radius,
+        physics.tube_spacing,
+        physics.first_tube,
+        physics.tube_width,
+        physics.window,
+        physics.window_middle_min,
+        physics.window_middle_max,
+        physics.start_y,
+        v_min,
+        alpha,
+        gamma,
+        epsilon,
+        half,
+    )
     best = q.max(axis=3)
     weight = visits.sum(axis=2)
     values = np.where(weight > 0, (best * visits).sum(axis=2) / np.maximum(weight, 1), 0.0)

@@ -112,8 +112,9 @@ class StudyConfig:
         return len(plan(self)[1]) * self.learning.runs * self.learning.episodes
 
 
-def bot_demonstrations(count: int, seed: int = 0, physics: Physics | None = None,
-                       skill: Skill | None = None, max_ticks: int = 4000) -> list[Demonstration]:
+def bot_demonstrations(
+    count: int, seed: int = 0, physics: Physics | None = None, skill: Skill | None = None, max_ticks: int = 4000
+) -> list[Demonstration]:
     """Games by the demonstrator until ``count`` successful episodes exist; every episode of them is returned."""
     physics = physics or Physics()
     out: list[Demonstration] = []
@@ -167,10 +168,14 @@ def plan(config: StudyConfig) -> tuple[list[tuple[int, float]], list[tuple[str, 
     return analyses, wanted
 
 
-def run_study(config: StudyConfig, demos: Sequence[Demonstration] | None = None,
-              progress: StudyProgress | None = None, executor: Executor = local_executor,
-              runs_per_block: int | None = None,
-              on_condition: Callable[[StudyResult], None] | None = None) -> StudyResult:
+def run_study(
+    config: StudyConfig,
+    demos: Sequence[Demonstration] | None = None,
+    progress: StudyProgress | None = None,
+    executor: Executor = local_executor,
+    runs_per_block: int | None = None,
+    on_condition: Callable[[StudyResult], None] | None = None,
+) -> StudyResult:
     """The whole study. ``executor`` computes the blocks of runs (``runs_per_block``, default all runs of a
     condition in one block); a progress callback that raises stops the study between episode blocks;
     ``on_condition`` sees the partial result after each condition (for live views)."""
@@ -222,13 +227,21 @@ def condition_document(c: ConditionResult, baseline: ConditionResult | None) -> 
     totals = c.returns.sum(axis=1)
     total_curve = statistics.curve(totals[:, None])
     doc: dict[str, Any] = {
-        "name": c.condition.name, "kind": c.condition.kind, "demos": c.condition.demos,
-        "radius": c.condition.radius, "runs": int(c.returns.shape[0]),
-        "mean_return": curve.mean.tolist(), "std_return": curve.std.tolist(),
-        "ci_low": curve.ci_low.tolist(), "ci_high": curve.ci_high.tolist(),
+        "name": c.condition.name,
+        "kind": c.condition.kind,
+        "demos": c.condition.demos,
+        "radius": c.condition.radius,
+        "runs": int(c.returns.shape[0]),
+        "mean_return": curve.mean.tolist(),
+        "std_return": curve.std.tolist(),
+        "ci_low": curve.ci_low.tolist(),
+        "ci_high": curve.ci_high.tolist(),
         "mean_steps": c.steps.mean(axis=0).tolist(),
-        "total_return": {"mean": float(total_curve.mean[0]), "ci_low": float(total_curve.ci_low[0]),
-                         "ci_high": float(total_curve.ci_high[0])},
+        "total_return": {
+            "mean": float(total_curve.mean[0]),
+            "ci_low": float(total_curve.ci_low[0]),
+            "ci_high": float(total_curve.ci_high[0]),
+        },
         "settle_episode": statistics.settle_episode(curve.mean),
         "greedy_return": _finite_or_none(c.greedy),
         "truncated_episodes": c.truncated,
@@ -247,24 +260,46 @@ def results_document(result: StudyResult) -> dict[str, Any]:
     baseline = next((c for c in result.conditions if c.condition.kind == "none"), None)
     steps = int(sum(int(c.steps.sum()) for c in result.conditions))
     learn_s = sum(c.wall_s for c in result.conditions)
-    analyses = [{"demos": a.demos, "radius": a.radius, "coefficients": a.model.coefficients.tolist(),
-                 "r2": a.model.r2} for a in result.analyses.values()]
+    analyses = [
+        {"demos": a.demos, "radius": a.radius, "coefficients": a.model.coefficients.tolist(), "r2": a.model.r2}
+        for a in result.analyses.values()
+    ]
     if result.rl_analysis is not None:
-        analyses.append({"demos": 0, "radius": None, "source": "rl-value",
-                         "coefficients": result.rl_analysis.model.coefficients.tolist(),
-                         "r2": result.rl_analysis.model.r2})
+        analyses.append(
+            {
+                "demos": 0,
+                "radius": None,
+                "source": "rl-value",
+                "coefficients": result.rl_analysis.model.coefficients.tolist(),
+                "r2": result.rl_analysis.model.r2,
+            }
+        )
     m = result.maze
     return {
         "config": result.config.to_dict(),
-        "maze": {"name": m.name, "rows": m.rows, "cols": m.cols, "optimal_return": m.optimal_return(),
-                 "layout": list(m.grid), "start": list(m.start), "goal": list(m.goal),
-                 "beacons": m.agent_space.to_list()},
-        "demonstrations": {"episodes": len(result.demos), "successful": len(successful(result.demos)),
-                           "episode_ids": [d.episode_id for d in result.demos]},
+        "maze": {
+            "name": m.name,
+            "rows": m.rows,
+            "cols": m.cols,
+            "optimal_return": m.optimal_return(),
+            "layout": list(m.grid),
+            "start": list(m.start),
+            "goal": list(m.goal),
+            "beacons": m.agent_space.to_list(),
+        },
+        "demonstrations": {
+            "episodes": len(result.demos),
+            "successful": len(successful(result.demos)),
+            "episode_ids": [d.episode_id for d in result.demos],
+        },
         "analyses": analyses,
         "conditions": [condition_document(c, baseline) for c in result.conditions],
-        "timing": {"wall_s": result.wall_s, "learning_s": learn_s, "agent_steps": steps,
-                   "agent_steps_per_s": steps / learn_s if learn_s > 0 else 0.0},
+        "timing": {
+            "wall_s": result.wall_s,
+            "learning_s": learn_s,
+            "agent_steps": steps,
+            "agent_steps_per_s": steps / learn_s if learn_s > 0 else 0.0,
+        },
     }
 
 

@@ -49,8 +49,7 @@ def maze_values(maze: Maze, model: LinearValueModel, value_scale: ValueScale) ->
     return value_scale.offset + value_scale.scale * unit
 
 
-def initial_q(nxt: np.ndarray, rew: np.ndarray, terminal: np.ndarray, values: np.ndarray,
-              gamma: float) -> np.ndarray:
+def initial_q(nxt: np.ndarray, rew: np.ndarray, terminal: np.ndarray, values: np.ndarray, gamma: float) -> np.ndarray:
     """Eq. 13 on the deterministic maze: Q(s, a) = r(s, a) + gamma V(s'), with V(goal) = 0 (nothing follows)."""
     v_next = np.where(terminal[nxt], 0.0, values[nxt])
     return rew + gamma * v_next

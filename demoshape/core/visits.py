@@ -36,8 +36,9 @@ class Domain:
 
     def states(self) -> np.ndarray:
         """Every integer state as an ``(n, 2)`` array, x-major (the order of ``counts.ravel()``)."""
-        xs, ys = np.meshgrid(np.arange(self.x_min, self.x_max + 1), np.arange(self.y_min, self.y_max + 1),
-                             indexing="ij")
+        xs, ys = np.meshgrid(
+            np.arange(self.x_min, self.x_max + 1), np.arange(self.y_min, self.y_max + 1), indexing="ij"
+        )
         return np.column_stack([xs.ravel(), ys.ravel()]).astype(float)
 
     def to_dict(self) -> dict[str, int]:
@@ -68,7 +69,7 @@ def count_visits(points: np.ndarray, domain: Domain, radius: float) -> np.ndarra
     hist = np.bincount(flat, minlength=wide[0] * wide[1]).astype(np.int64).reshape(wide)
     counts = np.zeros((nx, ny), dtype=np.int64)
     for di, dj in offsets:
-        counts += hist[pad + di: pad + di + nx, pad + dj: pad + dj + ny]
+        counts += hist[pad + di : pad + di + nx, pad + dj : pad + dj + ny]
     return counts
 
 

@@ -15,13 +15,25 @@ import plotly.graph_objects as go
 
 from demoshape.core.maze import ACTION_ARROWS
 
-PALETTE = ("#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
-           "#bcbd22", "#17becf", "#393b79", "#637939")
+PALETTE = (
+    "#1f77b4",
+    "#d62728",
+    "#2ca02c",
+    "#ff7f0e",
+    "#9467bd",
+    "#8c564b",
+    "#e377c2",
+    "#7f7f7f",
+    "#bcbd22",
+    "#17becf",
+    "#393b79",
+    "#637939",
+)
 _KIND_CODE = {".": 0, "C": 1, "W": 2}
 
 
 def _rgba(hex_colour: str, alpha: float) -> str:
-    r, g, b = (int(hex_colour[i:i + 2], 16) for i in (1, 3, 5))
+    r, g, b = (int(hex_colour[i : i + 2], 16) for i in (1, 3, 5))
     return f"rgba({r},{g},{b},{alpha})"
 
 
@@ -32,26 +44,69 @@ def maze_policy(results: dict[str, Any], condition: str, max_arrows: int = 4000)
     grid = maze["layout"]
     rows, cols = maze["rows"], maze["cols"]
     kinds = np.array([[_KIND_CODE.get(ch, 0) for ch in line] for line in grid])
-    fig = go.Figure(go.Heatmap(z=kinds, colorscale=[[0, "#f4f4f4"], [0.5, "#6baed6"], [1, "#404040"]],
-                               zmin=0, zmax=2, showscale=False, hoverinfo="skip"))
+    fig = go.Figure(
+        go.Heatmap(
+            z=kinds,
+            colorscale=[[0, "#f4f4f4"], [0.5, "#6baed6"], [1, "#404040"]],
+            zmin=0,
+            zmax=2,
+            showscale=False,
+            hoverinfo="skip",
+        )
+    )
     policy = np.asarray(cond["greedy_policy"]).reshape(rows, cols)
     rr, cc = np.nonzero(kinds == 0)
     if len(rr) <= max_arrows:
         arrows = [ACTION_ARROWS[policy[r, c]] for r, c in zip(rr, cc, strict=True)]
-        fig.add_trace(go.Scatter(x=cc, y=rr, mode="text", text=arrows,
-                                 textfont={"size": 9, "color": "#555"}, hoverinfo="skip", name="greedy action"))
+        fig.add_trace(
+            go.Scatter(
+                x=cc,
+                y=rr,
+                mode="text",
+                text=arrows,
+                textfont={"size": 9, "color": "#555"},
+                hoverinfo="skip",
+                name="greedy action",
+            )
+        )
     beacons = np.asarray(maze["beacons"])
-    fig.add_trace(go.Scatter(x=beacons[:, 1], y=beacons[:, 0], mode="markers+text", name="beacons",
-                             text=[str(i + 1) for i in range(len(beacons))], textposition="top center",
-                             marker={"symbol": "star", "size": 16, "color": "gold", "line": {"width": 1}}))
-    fig.add_trace(go.Scatter(x=[maze["start"][1]], y=[maze["start"][0]], mode="markers", name="start",
-                             marker={"symbol": "x", "size": 14, "color": "green"}))
-    fig.add_trace(go.Scatter(x=[maze["goal"][1]], y=[maze["goal"][0]], mode="markers", name="goal",
-                             marker={"symbol": "circle", "size": 16, "color": "green"}))
+    fig.add_trace(
+        go.Scatter(
+            x=beacons[:, 1],
+            y=beacons[:, 0],
+            mode="markers+text",
+            name="beacons",
+            text=[str(i + 1) for i in range(len(beacons))],
+            textposition="top center",
+            marker={"symbol": "star", "size": 16, "color": "gold", "line": {"width": 1}},
+        )
+    )
+    fig.add_trace(
+        go.Scatter(
+            x=[maze["start"][1]],
+            y=[maze["start"][0]],
+            mode="markers",
+            name="start",
+            marker={"symbol": "x", "size": 14, "color": "green"},
+        )
+    )
+    fig.add_trace(
+        go.Scatter(
+            x=[maze["goal"][1]],
+            y=[maze["goal"][0]],
+            mode="markers",
+            name="goal",
+            marker={"symbol": "circle", "size": 16, "color": "green"},
+        )
+    )
     fig.update_yaxes(autorange="reversed", scaleanchor="x", title="row", constrain="domain")
     fig.update_xaxes(title="column", constrain="domain")
-    fig.update_layout(title=f"Fig. 3 - greedy policy after learning ({condition})", height=640,
-                      legend={"orientation": "h", "y": -0.12}, meta={"aspect": rows / cols})
+    fig.update_layout(
+        title=f"Fig. 3 - greedy policy after learning ({condition})",
+        height=640,
+        legend={"orientation": "h", "y": -0.12},
+        meta={"aspect": rows / cols},
+    )
     return fig
 
 
@@ -76,16 +131,30 @@ def trajectories(demos: Sequence[dict[str, Any]], limit: int = 30) -> go.Figure:
     for i, d in enumerate(demos[:limit]):
         dx, dy, flap = np.asarray(d["dx"]), np.asarray(d["dy"]), np.asarray(d["flap"], dtype=bool)
         colour = PALETTE[i % len(PALETTE)]
-        fig.add_trace(go.Scatter(x=dx, y=dy, mode="lines+markers", line={"color": colour, "width": 1},
-                                 marker={"symbol": "star", "size": 4, "color": colour},
-                                 name=str(d.get("episode_id", i)), showlegend=False))
-        fig.add_trace(go.Scatter(x=dx[flap], y=dy[flap], mode="markers", showlegend=False,
-                                 marker={"symbol": "circle-open", "size": 8, "color": "black"},
-                                 hoverinfo="skip"))
+        fig.add_trace(
+            go.Scatter(
+                x=dx,
+                y=dy,
+                mode="lines+markers",
+                line={"color": colour, "width": 1},
+                marker={"symbol": "star", "size": 4, "color": colour},
+                name=str(d.get("episode_id", i)),
+                showlegend=False,
+            )
+        )
+        fig.add_trace(
+            go.Scatter(
+                x=dx[flap],
+                y=dy[flap],
+                mode="markers",
+                showlegend=False,
+                marker={"symbol": "circle-open", "size": 8, "color": "black"},
+                hoverinfo="skip",
+            )
+        )
     fig.update_xaxes(autorange="reversed", title="dx: distance to the next tube's right edge")
     fig.update_yaxes(title="dy: height above the window's middle line")
-    fig.update_layout(title=f"Fig. 4 - demonstration trajectories ({min(limit, len(demos))} episodes)",
-                      height=520)
+    fig.update_layout(title=f"Fig. 4 - demonstration trajectories ({min(limit, len(demos))} episodes)", height=520)
     return fig
 
 
@@ -95,21 +164,30 @@ def visit_counts(analysis: dict[str, Any]) -> go.Figure:
     counts = np.asarray(analysis["counts"], dtype=float)
     xs = np.arange(d["x_min"], d["x_max"] + 1)
     ys = np.arange(d["y_min"], d["y_max"] + 1)
-    fig = go.Figure(go.Heatmap(x=xs, y=ys, z=counts.T, colorscale="Hot", reversescale=True,
-                               colorbar={"title": "n_i"}))
+    fig = go.Figure(go.Heatmap(x=xs, y=ys, z=counts.T, colorscale="Hot", reversescale=True, colorbar={"title": "n_i"}))
     beacons = np.asarray(analysis["beacons"])
-    fig.add_trace(go.Scatter(x=beacons[:, 0], y=beacons[:, 1], mode="markers+text", name="beacons",
-                             text=[str(i + 1) for i in range(len(beacons))], textposition="top center",
-                             marker={"symbol": "star", "size": 14, "color": "gold", "line": {"width": 1}}))
+    fig.add_trace(
+        go.Scatter(
+            x=beacons[:, 0],
+            y=beacons[:, 1],
+            mode="markers+text",
+            name="beacons",
+            text=[str(i + 1) for i in range(len(beacons))],
+            textposition="top center",
+            marker={"symbol": "star", "size": 14, "color": "gold", "line": {"width": 1}},
+        )
+    )
     fig.update_xaxes(autorange="reversed", title="dx")
     fig.update_yaxes(title="dy")
-    fig.update_layout(title=f"Fig. 5 - visit counts, {analysis['demos']} demonstrations, radius "
-                            f"{analysis['radius']:g}", height=520)
+    fig.update_layout(
+        title=f"Fig. 5 - visit counts, {analysis['demos']} demonstrations, radius {analysis['radius']:g}", height=520
+    )
     return fig
 
 
-def _curve_traces(c: dict[str, Any], colour: str, label: str, log: bool, what: str,
-                  dash: str | None = None) -> list[go.Scatter]:
+def _curve_traces(
+    c: dict[str, Any], colour: str, label: str, log: bool, what: str, dash: str | None = None
+) -> list[go.Scatter]:
     """The band and the mean line of one condition's learning curve."""
     if what == "steps":
         mean, lo, hi = (np.asarray(c["mean_steps"]),) * 3
@@ -122,10 +200,20 @@ def _curve_traces(c: dict[str, Any], colour: str, label: str, log: bool, what: s
             lo = np.maximum(lo, 1.0)
     episodes = np.arange(1, len(mean) + 1)
     line: dict[str, Any] = {"color": colour} | ({"dash": dash} if dash else {})
-    return [go.Scatter(x=np.concatenate([episodes, episodes[::-1]]), y=np.concatenate([hi, lo[::-1]]),
-                       fill="toself", line={"width": 0}, fillcolor=_rgba(colour, 0.15), hoverinfo="skip",
-                       showlegend=False, legendgroup=label, name=f"{label} (95 % band)"),
-            go.Scatter(x=episodes, y=mean, mode="lines", name=label, line=line, legendgroup=label)]
+    return [
+        go.Scatter(
+            x=np.concatenate([episodes, episodes[::-1]]),
+            y=np.concatenate([hi, lo[::-1]]),
+            fill="toself",
+            line={"width": 0},
+            fillcolor=_rgba(colour, 0.15),
+            hoverinfo="skip",
+            showlegend=False,
+            legendgroup=label,
+            name=f"{label} (95 % band)",
+        ),
+        go.Scatter(x=episodes, y=mean, mode="lines", name=label, line=line, legendgroup=label),
+    ]
 
 
 def _curve_axes(fig: go.Figure, log: bool, what: str) -> None:
@@ -134,8 +222,9 @@ def _curve_axes(fig: go.Figure, log: bool, what: str) -> None:
     fig.update_xaxes(title="episode")
 
 
-def learning_curves(results: dict[str, Any], names: Sequence[str], title: str, log: bool = True,
-                    what: str = "return") -> go.Figure:
+def learning_curves(
+    results: dict[str, Any], names: Sequence[str], title: str, log: bool = True, what: str = "return"
+) -> go.Figure:
     """Figs. 6/7: mean over the runs with a 95 % band, per condition; ``log`` plots the cost -return."""
     fig = go.Figure()
     by_name = {c["name"]: c for c in results["conditions"]}
@@ -149,16 +238,25 @@ def learning_curves(results: dict[str, Any], names: Sequence[str], title: str, l
 _DASHES = ("solid", "dash", "dot", "dashdot", "longdash", "longdashdot")
 
 
-def compare_curves(runs: Sequence[tuple[str, dict[str, Any]]], names: Sequence[str], log: bool = True,
-                   what: str = "return") -> go.Figure:
+def compare_curves(
+    runs: Sequence[tuple[str, dict[str, Any]]], names: Sequence[str], log: bool = True, what: str = "return"
+) -> go.Figure:
     """Several runs' learning curves overlaid: one colour per (run, condition), one dash pattern per run."""
     fig = go.Figure()
     i = 0
     for k, (label, results) in enumerate(runs):
         by_name = {c["name"]: c for c in results["conditions"]}
         for name in (n for n in names if n in by_name):
-            fig.add_traces(_curve_traces(by_name[name], PALETTE[i % len(PALETTE)], f"{label}: {name}", log, what,
-                                         dash=_DASHES[k % len(_DASHES)]))
+            fig.add_traces(
+                _curve_traces(
+                    by_name[name],
+                    PALETTE[i % len(PALETTE)],
+                    f"{label}: {name}",
+                    log,
+                    what,
+                    dash=_DASHES[k % len(_DASHES)],
+                )
+            )
             i += 1
     _curve_axes(fig, log, what)
     what_label = "steps per episode" if what == "steps" else "learning curves"
@@ -183,16 +281,41 @@ def success_over_time(times: Sequence[float], success: Sequence[bool], bins: int
         centres = (edges[:-1] + edges[1:]) / 2
         when = (centres[keep] * 1000).astype("datetime64[ms]").astype(str)
         rate = wins[keep] / counts[keep]
-        fig.add_trace(go.Bar(x=when, y=counts[keep], name="episodes", marker={"color": "#c9d6ea"},
-                             hovertemplate="%{y} episodes<extra></extra>"))
-        fig.add_trace(go.Scatter(x=when, y=rate, mode="lines+markers", name="success rate", yaxis="y2",
-                                 line={"color": PALETTE[0], "width": 2},
-                                 hovertemplate="%{y:.1%} successful<extra></extra>"))
-    fig.update_layout(title=f"Success rate over time ({len(t)} episodes)", height=420,
-                      yaxis={"title": "episodes", "rangemode": "tozero"},
-                      yaxis2={"title": "success rate", "range": [0, 1.05], "tickformat": ".0%", "overlaying": "y",
-                              "side": "right", "showgrid": False},
-                      xaxis={"title": "recorded (UTC)"}, legend={"orientation": "h", "y": -0.25})
+        fig.add_trace(
+            go.Bar(
+                x=when,
+                y=counts[keep],
+                name="episodes",
+                marker={"color": "#c9d6ea"},
+                hovertemplate="%{y} episodes<extra></extra>",
+            )
+        )
+        fig.add_trace(
+            go.Scatter(
+                x=when,
+                y=rate,
+                mode="lines+markers",
+                name="success rate",
+                yaxis="y2",
+                line={"color": PALETTE[0], "width": 2},
+                hovertemplate="%{y:.1%} successful<extra></extra>",
+            )
+        )
+    fig.update_layout(
+        title=f"Success rate over time ({len(t)} episodes)",
+        height=420,
+        yaxis={"title": "episodes", "rangemode": "tozero"},
+        yaxis2={
+            "title": "success rate",
+            "range": [0, 1.05],
+            "tickformat": ".0%",
+            "overlaying": "y",
+            "side": "right",
+            "showgrid": False,
+        },
+        xaxis={"title": "recorded (UTC)"},
+        legend={"orientation": "h", "y": -0.25},
+    )
     return fig
 
 
@@ -200,17 +323,35 @@ def model_fit(radii: dict[str, dict[str, Any]]) -> go.Figure:
     """L's coefficients b0..b5 per counting radius (grouped bars) and its R^2 per radius."""
     from plotly.subplots import make_subplots
 
-    fig = make_subplots(rows=1, cols=2, column_widths=[0.68, 0.32], horizontal_spacing=0.1,
-                        subplot_titles=("coefficients of L", "R^2 (fit quality)"))
+    fig = make_subplots(
+        rows=1,
+        cols=2,
+        column_widths=[0.68, 0.32],
+        horizontal_spacing=0.1,
+        subplot_titles=("coefficients of L", "R^2 (fit quality)"),
+    )
     labels = ["b0"] + [f"b{j} (beacon {j})" for j in range(1, 6)]
     keys = sorted(radii, key=float)
     for i, key in enumerate(keys):
         a = radii[key]
-        fig.add_trace(go.Bar(x=labels, y=a["coefficients"], name=f"r = {float(key):g}",
-                             marker={"color": PALETTE[i % len(PALETTE)]}), row=1, col=1)
-    fig.add_trace(go.Bar(x=[f"r = {float(k):g}" for k in keys], y=[radii[k]["r2"] for k in keys],
-                         marker={"color": [PALETTE[i % len(PALETTE)] for i in range(len(keys))]},
-                         showlegend=False, name="R^2"), row=1, col=2)
+        fig.add_trace(
+            go.Bar(
+                x=labels, y=a["coefficients"], name=f"r = {float(key):g}", marker={"color": PALETTE[i % len(PALETTE)]}
+            ),
+            row=1,
+            col=1,
+        )
+    fig.add_trace(
+        go.Bar(
+            x=[f"r = {float(k):g}" for k in keys],
+            y=[radii[k]["r2"] for k in keys],
+            marker={"color": [PALETTE[i % len(PALETTE)] for i in range(len(keys))]},
+            showlegend=False,
+            name="R^2",
+        ),
+        row=1,
+        col=2,
+    )
     fig.update_layout(title="L: n ~ b0 + sum b_j d_j (eq. 11), per counting radius", barmode="group", height=440)
     return fig
 
@@ -221,20 +362,54 @@ def maze_value_map(maze: dict[str, Any], values: Sequence[float], title: str) ->
     kinds = np.array([[_KIND_CODE.get(ch, 0) for ch in line] for line in maze["layout"]])
     z = np.asarray(values, dtype=float).reshape(rows, cols).copy()
     z[kinds != 0] = np.nan
-    fig = go.Figure(go.Heatmap(z=z, colorscale="Viridis", colorbar={"title": "V"}, name="V",
-                               hovertemplate="row %{y}, column %{x}: %{z:.3f}<extra></extra>"))
+    fig = go.Figure(
+        go.Heatmap(
+            z=z,
+            colorscale="Viridis",
+            colorbar={"title": "V"},
+            name="V",
+            hovertemplate="row %{y}, column %{x}: %{z:.3f}<extra></extra>",
+        )
+    )
     beacons = np.asarray(maze["beacons"])
-    fig.add_trace(go.Scatter(x=beacons[:, 1], y=beacons[:, 0], mode="markers+text", name="beacons",
-                             text=[str(i + 1) for i in range(len(beacons))], textposition="top center",
-                             marker={"symbol": "star", "size": 14, "color": "gold", "line": {"width": 1}}))
-    fig.add_trace(go.Scatter(x=[maze["start"][1]], y=[maze["start"][0]], mode="markers", name="start",
-                             marker={"symbol": "x", "size": 12, "color": "#d62728"}))
-    fig.add_trace(go.Scatter(x=[maze["goal"][1]], y=[maze["goal"][0]], mode="markers", name="goal",
-                             marker={"symbol": "circle", "size": 14, "color": "#d62728"}))
+    fig.add_trace(
+        go.Scatter(
+            x=beacons[:, 1],
+            y=beacons[:, 0],
+            mode="markers+text",
+            name="beacons",
+            text=[str(i + 1) for i in range(len(beacons))],
+            textposition="top center",
+            marker={"symbol": "star", "size": 14, "color": "gold", "line": {"width": 1}},
+        )
+    )
+    fig.add_trace(
+        go.Scatter(
+            x=[maze["start"][1]],
+            y=[maze["start"][0]],
+            mode="markers",
+            name="start",
+            marker={"symbol": "x", "size": 12, "color": "#d62728"},
+        )
+    )
+    fig.add_trace(
+        go.Scatter(
+            x=[maze["goal"][1]],
+            y=[maze["goal"][0]],
+            mode="markers",
+            name="goal",
+            marker={"symbol": "circle", "size": 14, "color": "#d62728"},
+        )
+    )
     fig.update_yaxes(autorange="reversed", scaleanchor="x", title="row", constrain="domain")
     fig.update_xaxes(title="column", constrain="domain")
-    fig.update_layout(title=title, height=560, plot_bgcolor="#404040", legend={"orientation": "h", "y": -0.12},
-                      meta={"aspect": rows / cols})
+    fig.update_layout(
+        title=title,
+        height=560,
+        plot_bgcolor="#404040",
+        legend={"orientation": "h", "y": -0.12},
+        meta={"aspect": rows / cols},
+    )
     return fig
 
 

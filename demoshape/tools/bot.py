@@ -239,8 +239,7 @@ async def run_bots(
     n = concurrency if games is None else max(1, min(concurrency, games))
     results = await asyncio.gather(
         *(
-            _one_bot(url, plan, summary, sk, seed * 7919 + i, max_ticks, keep_states, ack_timeout,
-                     ramp_seconds * i / n)
+            _one_bot(url, plan, summary, sk, seed * 7919 + i, max_ticks, keep_states, ack_timeout, ramp_seconds * i / n)
             for i in range(n)
         ),
         return_exceptions=True,

@@ -21,11 +21,13 @@ def _kernel_rate(maze: maze_mod.Maze, runs: int, episodes: int, parallel: bool) 
     start = maze.index(maze.start)
     q = np.zeros((runs, maze.n_states, 4))
     rng = qlearning.seed_states(1, runs)
-    qlearning.learn(q[:1].copy(), rng[:1].copy(), nxt, rew, terminal, None, start, ALPHA, GAMMA, EPSILON, 1,
-                    1000, parallel=parallel)  # compile outside the timing
+    qlearning.learn(
+        q[:1].copy(), rng[:1].copy(), nxt, rew, terminal, None, start, ALPHA, GAMMA, EPSILON, 1, 1000, parallel=parallel
+    )  # compile outside the timing
     t = time.perf_counter()
-    _, steps = qlearning.learn(q, rng, nxt, rew, terminal, None, start, ALPHA, GAMMA, EPSILON, episodes,
-                               5_000_000, parallel=parallel)
+    _, steps = qlearning.learn(
+        q, rng, nxt, rew, terminal, None, start, ALPHA, GAMMA, EPSILON, episodes, 5_000_000, parallel=parallel
+    )
     return float(steps.sum()) / (time.perf_counter() - t)
 
 
@@ -34,8 +36,20 @@ def _python_rate(maze: maze_mod.Maze, max_steps: int) -> float:
     q = [[0.0] * 4 for _ in range(maze.n_states)]
     seed = int(qlearning.seed_states(1, 1)[0])
     t = time.perf_counter()
-    _, steps, _ = qlearning.learn_python(q, seed, nxt.tolist(), rew.tolist(), int(np.flatnonzero(terminal)[0]),
-                                         None, maze.index(maze.start), ALPHA, GAMMA, EPSILON, 1, max_steps)
+    _, steps, _ = qlearning.learn_python(
+        q,
+        seed,
+        nxt.tolist(),
+        rew.tolist(),
+        int(np.flatnonzero(terminal)[0]),
+        None,
+        maze.index(maze.start),
+        ALPHA,
+        GAMMA,
+        EPSILON,
+        1,
+        max_steps,
+    )
     return sum(steps) / (time.perf_counter() - t)
 
 
@@ -61,9 +75,20 @@ def run_core_bench(maze_name: str = "fig3") -> dict[str, Any]:
     count_visits_brute(small, domain, radius)
     brute = len(small) / (time.perf_counter() - t)
     return {
-        "qlearning": {"maze": maze_name, "threads": threads, "kernel_steps_per_s": one,
-                      "parallel_steps_per_s": many, "python_steps_per_s": python,
-                      "parallel_speedup": many / one, "kernel_vs_python": one / python},
-        "visits": {"radius": radius, "points": len(points), "visits_per_s": fast,
-                   "brute_visits_per_s": brute, "vs_brute": fast / brute},
+        "qlearning": {
+            "maze": maze_name,
+            "threads": threads,
+            "kernel_steps_per_s": one,
+            "parallel_steps_per_s": many,
+            "python_steps_per_s": python,
+            "parallel_speedup": many / one,
+            "kernel_vs_python": one / python,
+        },
+        "visits": {
+            "radius": radius,
+            "points": len(points),
+            "visits_per_s": fast,
+            "brute_visits_per_s": brute,
+            "vs_brute": fast / brute,
+        },
     }

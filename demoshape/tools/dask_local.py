@@ -21,16 +21,48 @@ def local_cluster(folder: Path, workers: int = 1, timeout: float = 60.0) -> Iter
     env = {**os.environ, "DASK_DISTRIBUTED__WORKER__DAEMON": "False"}
     dask = str(Path(sys.executable).parent / "dask")
     quiet = {"cwd": folder, "env": env, "stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
-    procs = [subprocess.Popen([dask, "scheduler", "--host", "127.0.0.1", "--port", "0", "--dashboard-address",
-                               "127.0.0.1:0", "--scheduler-file", str(info)], **quiet)]
+    procs = [
+        subprocess.Popen(
+            [
+                dask,
+                "scheduler",
+                "--host",
+                "127.0.0.1",
+                "--port",
+                "0",
+                "--dashboard-address",
+                "127.0.0.1:0",
+                "--scheduler-file",
+                str(info),
+            ],
+            **quiet,
+        )
+    ]
     try:
         deadline = time.monotonic() + timeout
         while not info.exists() and time.monotonic() < deadline:
             time.sleep(0.1)
         address = json.loads(info.read_text())["address"]
-        procs.append(subprocess.Popen([dask, "worker", address, "--host", "127.0.0.1", "--nthreads", "1",
-                                       "--nworkers", str(workers), "--dashboard-address", "127.0.0.1:0",
-                                       "--local-directory", str(folder)], **quiet))
+        procs.append(
+            subprocess.Popen(
+                [
+                    dask,
+                    "worker",
+                    address,
+                    "--host",
+                    "127.0.0.1",
+                    "--nthreads",
+                    "1",
+                    "--nworkers",
+                    str(workers),
+                    "--dashboard-address",
+                    "127.0.0.1:0",
+                    "--local-directory",
+                    str(folder),
+                ],
+                **quiet,
+            )
+        )
         yield address
     finally:
         for p in reversed(procs):

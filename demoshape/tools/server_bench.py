@@ -42,8 +42,19 @@ def _worker(args: argparse.Namespace) -> int:
         import uvloop
 
         asyncio.set_event_loop_policy(uvloop.EventLoopPolicy())
-    load = asyncio.run(run_load(args.server, args.bots, args.seconds + WARMUP_SECONDS, 0.0, WARMUP_SECONDS,
-                                ramp=RAMP_SECONDS, seed=args.seed, player=args.player, rates_after_warmup=False))
+    load = asyncio.run(
+        run_load(
+            args.server,
+            args.bots,
+            args.seconds + WARMUP_SECONDS,
+            0.0,
+            WARMUP_SECONDS,
+            ramp=RAMP_SECONDS,
+            seed=args.seed,
+            player=args.player,
+            rates_after_warmup=False,
+        )
+    )
     good = load["good"]
     json.dump(
         {
@@ -117,9 +128,7 @@ def _bench(url: str, bots: int, seconds: float, as_json: bool) -> int:
             break
         time.sleep(0.1)
         health = httpx.get(f"{url}/api/health", timeout=30).json()
-    in_db = httpx.get(f"{url}/api/demonstrations", params={"player": player, "limit": 1}, timeout=60).json()[
-        "total"
-    ]
+    in_db = httpx.get(f"{url}/api/demonstrations", params={"player": player, "limit": 1}, timeout=60).json()["total"]
     rates = np.array([r for res in results for r in res["rates"]], dtype=float)
     lat = np.array([x for res in results for x in res["latencies"]], dtype=float) * 1000
     finished = sum(res["finished"] for res in results)
@@ -157,10 +166,7 @@ def _bench(url: str, bots: int, seconds: float, as_json: bool) -> int:
         t, la = report["ticks_per_second"], report["latency_ms"]
         print(f"{bots} bots for {seconds:g} s ({report['games']} games, {workers} bot processes)")
         print(f"  ticks/s per game: min {t['min']:.2f}  p1 {t['p1']:.2f}  mean {t['mean']:.2f}")
-        print(
-            f"  flap-to-state latency: p50 {la['p50']:.1f} ms  p99 {la['p99']:.1f} ms"
-            f"  ({la['samples']} flaps)"
-        )
+        print(f"  flap-to-state latency: p50 {la['p50']:.1f} ms  p99 {la['p99']:.1f} ms  ({la['samples']} flaps)")
         print(f"  episodes: {finished} finished, {stored_acks} acknowledged, {in_db} in the database")
         for e in errors[:5]:
             print(f"  error: {e}")

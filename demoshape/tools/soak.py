@@ -89,8 +89,9 @@ class Policy:
 class Bot:
     """One player: a socket at a time, a game at a time; ``fault`` set for a misbehaving one."""
 
-    def __init__(self, url: str, tally: Tally, seed: int, deadline: float, steady: float,
-                 fault_rng: random.Random | None = None) -> None:
+    def __init__(
+        self, url: str, tally: Tally, seed: int, deadline: float, steady: float, fault_rng: random.Random | None = None
+    ) -> None:
         self.url = url
         self.tally = tally
         self.policy = Policy(seed)
@@ -159,8 +160,11 @@ class Bot:
                 self.acks_done.set_result(None)
         elif kind == "error":
             code = msg["error"]["code"]
-            expected = ("no_game",) if self.fault_rng is None else ("no_game", "bad_json", "bad_message",
-                                                                     "unknown_type", "flood")
+            expected = (
+                ("no_game",)
+                if self.fault_rng is None
+                else ("no_game", "bad_json", "bad_message", "unknown_type", "flood")
+            )
             if code not in expected:  # no_game: a flap or end that crossed the crash on the wire
                 self.tally.errors.append(f"{code}: {msg['error']['message']}")
 
@@ -190,8 +194,9 @@ class Bot:
         sock = await self._connect()
         while time.perf_counter() < self.deadline:
             game = asyncio.ensure_future(self._game(sock))
-            done, _ = await asyncio.wait({game, sock.closed}, timeout=self.deadline - time.perf_counter(),
-                                         return_when=asyncio.FIRST_COMPLETED)
+            done, _ = await asyncio.wait(
+                {game, sock.closed}, timeout=self.deadline - time.perf_counter(), return_when=asyncio.FIRST_COMPLETED
+            )
             if sock.closed in done:
                 self.tally.errors.append(f"a well-behaved socket was closed ({sock.closed.result()})")
                 game.cancel()
@@ -278,10 +283,19 @@ def rss_kib(pid: int) -> int | None:
     return None
 
 
-async def run_load(url: str, players: int, seconds: float, misbehaving: float, warmup: float,
-                   ramp: float = 2.0, seed: int = 0, pid: int | None = None,
-                   sample_every: float = 5.0, player: str | None = None,
-                   rates_after_warmup: bool = True) -> dict[str, Any]:
+async def run_load(
+    url: str,
+    players: int,
+    seconds: float,
+    misbehaving: float,
+    warmup: float,
+    ramp: float = 2.0,
+    seed: int = 0,
+    pid: int | None = None,
+    sample_every: float = 5.0,
+    player: str | None = None,
+    rates_after_warmup: bool = True,
+) -> dict[str, Any]:
     """``players`` bots for ``seconds`` (the connections ramped over ``ramp``); returns the raw tallies. The tick
     rate counts games that started after the warm-up, or every game (``rates_after_warmup=False``)."""
     async with httpx.AsyncClient(base_url=url, timeout=60) as client:
@@ -299,8 +313,16 @@ async def run_load(url: str, players: int, seconds: float, misbehaving: float, w
     bots = []
     for i in range(players):
         is_bad = i < n_bad
-        bots.append(Bot(play_url, bad if is_bad else good, seed * 1_000_003 + i, deadline, steady,
-                        random.Random(seed * 7919 + i) if is_bad else None))
+        bots.append(
+            Bot(
+                play_url,
+                bad if is_bad else good,
+                seed * 1_000_003 + i,
+                deadline,
+                steady,
+                random.Random(seed * 7919 + i) if is_bad else None,
+            )
+        )
     if not rates_after_warmup:
         for b in bots:
             b.rates_from = 0.0
@@ -323,8 +345,14 @@ async def run_load(url: str, players: int, seconds: float, misbehaving: float, w
     sampler.cancel()
     with contextlib.suppress(asyncio.CancelledError):
         await sampler
-    return {"player": player, "good": good, "bad": bad, "samples": samples, "misbehaving_players": n_bad,
-            "elapsed": time.perf_counter() - start}
+    return {
+        "player": player,
+        "good": good,
+        "bad": bad,
+        "samples": samples,
+        "misbehaving_players": n_bad,
+        "elapsed": time.perf_counter() - start,
+    }
 
 
 def reconcile(database: str, player: str, good: Tally, bad: Tally) -> dict[str, Any]:
@@ -386,8 +414,9 @@ def _q(values: list[float] | np.ndarray, q: float) -> float | None:
     return float(np.percentile(arr, q)) if arr.size else None
 
 
-def summarize(load: dict[str, Any], recon: dict[str, Any] | None, warmup: float,
-              health: dict[str, Any] | None) -> dict[str, Any]:
+def summarize(
+    load: dict[str, Any], recon: dict[str, Any] | None, warmup: float, health: dict[str, Any] | None
+) -> dict[str, Any]:
     good: Tally = load["good"]
     bad: Tally = load["bad"]
     lat = np.asarray(good.latencies, dtype=float) * 1000
@@ -397,14 +426,22 @@ def summarize(load: dict[str, Any], recon: dict[str, Any] | None, warmup: float,
         t = np.array([s[0] for s in samples]) / 60
         mib = np.array([s[1] for s in samples]) / 1024
         slope = float(np.polyfit(t, mib, 1)[0]) if len(samples) >= 3 else float("nan")
-        memory |= {"after_warmup_mib": round(float(mib[0]), 1), "end_mib": round(float(mib[-1]), 1),
-                   "max_mib": round(float(mib.max()), 1), "growth_mib": round(float(mib[-1] - mib[0]), 1),
-                   "slope_mib_per_min": round(slope, 3)}
+        memory |= {
+            "after_warmup_mib": round(float(mib[0]), 1),
+            "end_mib": round(float(mib[-1]), 1),
+            "max_mib": round(float(mib.max()), 1),
+            "growth_mib": round(float(mib[-1] - mib[0]), 1),
+            "slope_mib_per_min": round(slope, 3),
+        }
         memory["flat"] = bool(memory["growth_mib"] <= max(5.0, 0.05 * memory["after_warmup_mib"]))
     report: dict[str, Any] = {
         "players": len(good.rates) and None,
-        "ticks_per_second": {"games": len(good.rates), "min": _q(good.rates, 0), "p1": _q(good.rates, 1),
-                             "mean": float(np.mean(good.rates)) if good.rates else None},
+        "ticks_per_second": {
+            "games": len(good.rates),
+            "min": _q(good.rates, 0),
+            "p1": _q(good.rates, 1),
+            "mean": float(np.mean(good.rates)) if good.rates else None,
+        },
         "latency_ms": {"p50": _q(lat, 50), "p99": _q(lat, 99), "max": _q(lat, 100), "samples": int(lat.size)},
         "memory": memory,
         "games": {"well_behaved": good.games, "misbehaving": bad.games},
@@ -421,17 +458,27 @@ def summarize(load: dict[str, Any], recon: dict[str, Any] | None, warmup: float,
         and lat.size > 0
         and report["latency_ms"]["p99"] <= 50
         and not report["error_count"]
-        and (recon is None or (recon["episodes_lost"] == 0 and recon["unexplained_stored"] == 0
-                               and recon["games_not_replaying"] == 0))
+        and (
+            recon is None
+            or (recon["episodes_lost"] == 0 and recon["unexplained_stored"] == 0 and recon["games_not_replaying"] == 0)
+        )
         and memory.get("flat", True)
     )
     report["ok"] = bool(ok)
     return report
 
 
-def soak(server: str | None, database: str | None, pid: int | None, players: int, seconds: float,
-         misbehaving: float, warmup: float | None = None, seed: int = 0,
-         env: dict[str, str] | None = None) -> dict[str, Any]:
+def soak(
+    server: str | None,
+    database: str | None,
+    pid: int | None,
+    players: int,
+    seconds: float,
+    misbehaving: float,
+    warmup: float | None = None,
+    seed: int = 0,
+    env: dict[str, str] | None = None,
+) -> dict[str, Any]:
     """Runs the soak (starting a server unless ``server`` is given) and returns the report."""
     from demoshape.tools.devserver import free_port, start_server
 
@@ -442,8 +489,15 @@ def soak(server: str | None, database: str | None, pid: int | None, players: int
         tmp = tempfile.TemporaryDirectory(prefix="demoshape-soak-")
         port = free_port()
         db_path = Path(tmp.name) / "demoshape.sqlite3"
-        proc = start_server(Path(tmp.name), port, env={"DEMOSHAPE_RESEARCHER_TOKEN": uuid.uuid4().hex,
-                                                        "DEMOSHAPE_SESSIONS_PER_MINUTE": "1000", **(env or {})})
+        proc = start_server(
+            Path(tmp.name),
+            port,
+            env={
+                "DEMOSHAPE_RESEARCHER_TOKEN": uuid.uuid4().hex,
+                "DEMOSHAPE_SESSIONS_PER_MINUTE": "1000",
+                **(env or {}),
+            },
+        )
         server, database, pid = f"http://127.0.0.1:{port}", f"sqlite:///{db_path}", proc.pid
     url = server.rstrip("/")
     try:
@@ -456,8 +510,14 @@ def soak(server: str | None, database: str | None, pid: int | None, players: int
         health = _settled_health(url)
         recon = reconcile(database, load["player"], load["good"], load["bad"]) if database else None
         report = summarize(load, recon, warmup, health)
-        report |= {"players": players, "misbehaving_players": load["misbehaving_players"], "seconds": seconds,
-                   "warmup_seconds": warmup, "cpus": os.cpu_count(), "load_average": os.getloadavg()}
+        report |= {
+            "players": players,
+            "misbehaving_players": load["misbehaving_players"],
+            "seconds": seconds,
+            "warmup_seconds": warmup,
+            "cpus": os.cpu_count(),
+            "load_average": os.getloadavg(),
+        }
         return report
     finally:
         if proc is not None:
@@ -484,23 +544,32 @@ def _settled_health(url: str) -> dict[str, Any] | None:
 
 def print_report(r: dict[str, Any]) -> None:
     t, la, m, rc = r["ticks_per_second"], r["latency_ms"], r["memory"], r["reconciliation"]
-    print(f"{r['players']} players ({r['misbehaving_players']} misbehaving) for {r['seconds'] / 60:g} min "
-          f"(warm-up {r['warmup_seconds']:g} s); load average at the end {r['load_average'][0]:.2f}")
+    print(
+        f"{r['players']} players ({r['misbehaving_players']} misbehaving) for {r['seconds'] / 60:g} min "
+        f"(warm-up {r['warmup_seconds']:g} s); load average at the end {r['load_average'][0]:.2f}"
+    )
     fmt = lambda v, f=".2f": "n/a" if v is None else format(v, f)  # noqa: E731
-    print(f"  ticks/s of well-behaved games ({t['games']}): min {fmt(t['min'])}  p1 {fmt(t['p1'])}  "
-          f"mean {fmt(t['mean'])}")
-    print(f"  flap-to-state latency: p50 {fmt(la['p50'], '.1f')} ms  p99 {fmt(la['p99'], '.1f')} ms  "
-          f"({la['samples']} flaps)")
+    print(
+        f"  ticks/s of well-behaved games ({t['games']}): min {fmt(t['min'])}  p1 {fmt(t['p1'])}  mean {fmt(t['mean'])}"
+    )
+    print(
+        f"  flap-to-state latency: p50 {fmt(la['p50'], '.1f')} ms  p99 {fmt(la['p99'], '.1f')} ms  "
+        f"({la['samples']} flaps)"
+    )
     if "growth_mib" in m:
-        print(f"  server RSS after warm-up {m['after_warmup_mib']} MiB, end {m['end_mib']} MiB, max {m['max_mib']} "
-              f"MiB: growth {m['growth_mib']} MiB ({m['slope_mib_per_min']} MiB/min) -> "
-              + ("flat" if m["flat"] else "GROWING"))
+        print(
+            f"  server RSS after warm-up {m['after_warmup_mib']} MiB, end {m['end_mib']} MiB, max {m['max_mib']} "
+            f"MiB: growth {m['growth_mib']} MiB ({m['slope_mib_per_min']} MiB/min) -> "
+            + ("flat" if m["flat"] else "GROWING")
+        )
     print(f"  misbehaviour: {r['misbehaviour']}")
     if rc:
-        print(f"  episodes: {rc['episodes_finished_by_clients']} finished by clients, {rc['episodes_stored']} "
-              f"stored ({rc['unseen_of_cut_sockets']} unseen by sockets that went away), {rc['episodes_lost']} lost, "
-              f"{rc['unexplained_stored']} unexplained; {rc['games_replayed']} games replayed, "
-              f"{rc['games_not_replaying']} do not replay")
+        print(
+            f"  episodes: {rc['episodes_finished_by_clients']} finished by clients, {rc['episodes_stored']} "
+            f"stored ({rc['unseen_of_cut_sockets']} unseen by sockets that went away), {rc['episodes_lost']} lost, "
+            f"{rc['unexplained_stored']} unexplained; {rc['games_replayed']} games replayed, "
+            f"{rc['games_not_replaying']} do not replay"
+        )
     for e in r["errors"][:5]:
         print(f"  error: {e}")
     print("  OK" if r["ok"] else "  NOT MET")
@@ -511,16 +580,28 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--players", type=int, default=200)
     p.add_argument("--minutes", type=float, default=10.0)
     p.add_argument("--misbehaving", type=float, default=0.1, help="fraction of players that misbehave")
-    p.add_argument("--warmup", type=float, default=None, help="seconds before latency and memory count "
-                   "(default a quarter of the run, at most 60)")
+    p.add_argument(
+        "--warmup",
+        type=float,
+        default=None,
+        help="seconds before latency and memory count (default a quarter of the run, at most 60)",
+    )
     p.add_argument("--server", default=None, help="a running server (default: start one on SQLite)")
     p.add_argument("--database", default=None, help="its database URL, for the reconciliation")
     p.add_argument("--server-pid", type=int, default=None, help="its process id, for the memory samples")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--json", action="store_true")
     args = p.parse_args(argv)
-    report = soak(args.server, args.database, args.server_pid, args.players, args.minutes * 60,
-                  args.misbehaving, args.warmup, args.seed)
+    report = soak(
+        args.server,
+        args.database,
+        args.server_pid,
+        args.players,
+        args.minutes * 60,
+        args.misbehaving,
+        args.warmup,
+        args.seed,
+    )
     if args.json:
         print(json.dumps(report))
     else:

@@ -46,9 +46,7 @@ def check_game(g: GameRecord) -> GameCheck:
             mine = data.unpack(name, getattr(e, name))
             theirs = np.asarray(getattr(r, name), dtype=mine.dtype)
             if mine.shape != theirs.shape or not np.array_equal(mine, theirs):
-                return GameCheck(
-                    g.id, False, len(stored), f"episode {e.index}: {name} differs from the replay"
-                )
+                return GameCheck(g.id, False, len(stored), f"episode {e.index}: {name} differs from the replay")
     missing = [i for i, r in replayed.items() if i not in {e.index for e in stored} and r.complete]
     if missing and g.status != "imported":
         return GameCheck(g.id, False, len(stored), f"complete episodes missing from the database: {missing}")

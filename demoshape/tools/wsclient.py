@@ -19,8 +19,7 @@ from urllib.parse import urlsplit
 OP_CONT, OP_TEXT, OP_BINARY, OP_CLOSE, OP_PING, OP_PONG = 0x0, 0x1, 0x2, 0x8, 0x9, 0xA
 
 
-def frame(payload: bytes, opcode: int = OP_TEXT, fin: bool = True, mask: bytes | None = None,
-          rsv: int = 0) -> bytes:
+def frame(payload: bytes, opcode: int = OP_TEXT, fin: bool = True, mask: bytes | None = None, rsv: int = 0) -> bytes:
     """One client frame (masked, as RFC 6455 requires of clients)."""
     mask = os.urandom(4) if mask is None else mask
     n = len(payload)
@@ -144,8 +143,12 @@ class RawSocket(asyncio.Protocol):
             self.transport.abort()
 
 
-async def open_socket(url: str, on_text: Callable[[bytes], None] | None = None,
-                      headers: dict[str, str] | None = None, timeout: float = 30.0) -> RawSocket:
+async def open_socket(
+    url: str,
+    on_text: Callable[[bytes], None] | None = None,
+    headers: dict[str, str] | None = None,
+    timeout: float = 30.0,
+) -> RawSocket:
     """Connects to ``ws://host:port/path?query`` and completes the upgrade; raises unless the server says 101."""
     parts = urlsplit(url)
     host, port = parts.hostname or "127.0.0.1", parts.port or 80
@@ -154,8 +157,10 @@ async def open_socket(url: str, on_text: Callable[[bytes], None] | None = None,
     _, proto = await asyncio.wait_for(loop.create_connection(lambda: RawSocket(on_text), host, port), timeout)
     key = base64.b64encode(os.urandom(16)).decode()
     extra = "".join(f"{k}: {v}\r\n" for k, v in (headers or {}).items())
-    request = (f"GET {path} HTTP/1.1\r\nHost: {host}:{port}\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
-               f"Sec-WebSocket-Key: {key}\r\nSec-WebSocket-Version: 13\r\n{extra}\r\n")
+    request = (
+        f"GET {path} HTTP/1.1\r\nHost: {host}:{port}\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+        f"Sec-WebSocket-Key: {key}\r\nSec-WebSocket-Version: 13\r\n{extra}\r\n"
+    )
     assert proto.transport is not None
     proto.transport.write(request.encode())
     try:

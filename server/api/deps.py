@@ -72,8 +72,11 @@ def reject_unknown_query(request: Request) -> None:
     unknown = sorted({k for k in request.query_params if k not in known})
     if unknown:
         shown = ", ".join(repr(k[:40]) for k in unknown[:5])
-        raise ApiError(422, "unknown_parameter", f"unknown query parameter {shown}; "
-                       f"this operation takes {', '.join(sorted(known)) or 'none'}")
+        raise ApiError(
+            422,
+            "unknown_parameter",
+            f"unknown query parameter {shown}; this operation takes {', '.join(sorted(known)) or 'none'}",
+        )
 
 
 StrictQuery = Depends(reject_unknown_query)

@@ -36,9 +36,14 @@ def run_units(config: StudyConfig) -> int:
     return config.units
 
 
-def compute_run(config: StudyConfig, demos: Sequence[Demonstration] | None, tick: Tick,
-                on_partial: Callable[[dict[str, Any]], None], executor: Executor = local_executor,
-                runs_per_block: int | None = None) -> dict[str, Any]:
+def compute_run(
+    config: StudyConfig,
+    demos: Sequence[Demonstration] | None,
+    tick: Tick,
+    on_partial: Callable[[dict[str, Any]], None],
+    executor: Executor = local_executor,
+    runs_per_block: int | None = None,
+) -> dict[str, Any]:
     """The study; ``on_partial`` receives the results document after each condition, for live views."""
 
     def progress(stage: str, done: int, _total: int) -> None:
@@ -49,6 +54,5 @@ def compute_run(config: StudyConfig, demos: Sequence[Demonstration] | None, tick
         doc["partial"] = True
         on_partial(doc)
 
-    result = run_study(config, demos, progress, executor=executor, runs_per_block=runs_per_block,
-                       on_condition=partial)
+    result = run_study(config, demos, progress, executor=executor, runs_per_block=runs_per_block, on_condition=partial)
     return results_document(result)

@@ -52,8 +52,13 @@ class _Flags:
 
 
 class JobRunner:
-    def __init__(self, maker: sessionmaker[Session], settings: WorkerConfig, name: str | None = None,
-                 parent_pid: int | None = None) -> None:
+    def __init__(
+        self,
+        maker: sessionmaker[Session],
+        settings: WorkerConfig,
+        name: str | None = None,
+        parent_pid: int | None = None,
+    ) -> None:
         self.maker = maker
         self.settings = settings
         self.name = name or f"worker-{os.getpid()}-{uuid.uuid4().hex[:6]}"
@@ -100,8 +105,13 @@ class JobRunner:
         except Exception as exc:
             log.warning("job %s failed: %s", job_id, exc)
             with self.maker.begin() as db:
-                jobs.finish(db, job_id, self.name, "failed",
-                            error=f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=8)}")
+                jobs.finish(
+                    db,
+                    job_id,
+                    self.name,
+                    "failed",
+                    error=f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=8)}",
+                )
         finally:
             flags.stopped = True
             beat.join(timeout=5)
@@ -146,8 +156,10 @@ class JobRunner:
                 row = jobs.analysis_of_job(db, job_id)
                 if row is not None:
                     row.result = result
-                summary = {"analysis_id": row.id if row else None,
-                           "r2": {r: a["r2"] for r, a in result["radii"].items()}}
+                summary = {
+                    "analysis_id": row.id if row else None,
+                    "r2": {r: a["r2"] for r, a in result["radii"].items()},
+                }
                 jobs.finish(db, job_id, self.name, "succeeded", result=summary)
             return
         if kind == "run":
@@ -163,14 +175,23 @@ class JobRunner:
                     if row is not None:
                         row.result = doc
 
-            result = work.compute_run(config, demos, tick, on_partial, self.executor(),
-                                      self.settings.dask_runs_per_task if self.settings.dask_scheduler else None)
+            result = work.compute_run(
+                config,
+                demos,
+                tick,
+                on_partial,
+                self.executor(),
+                self.settings.dask_runs_per_task if self.settings.dask_scheduler else None,
+            )
             with self.maker.begin() as db:
                 row = jobs.run_of_job(db, job_id)
                 if row is not None:
                     row.result = result
-                summary = {"run_id": row.id if row else None, "wall_s": result["timing"]["wall_s"],
-                           "agent_steps": result["timing"]["agent_steps"]}
+                summary = {
+                    "run_id": row.id if row else None,
+                    "wall_s": result["timing"]["wall_s"],
+                    "agent_steps": result["timing"]["agent_steps"],
+                }
                 jobs.finish(db, job_id, self.name, "succeeded", result=summary)
             return
         raise ValueError(f"unknown job kind {kind!r}")

@@ -39,16 +39,23 @@ def browser_type_launch_args(browser_type_launch_args: dict[str, Any]) -> dict[s
 def browser_context_args(browser_context_args: dict[str, Any], live_server: LiveServer) -> dict[str, Any]:
     """``base_url`` set here: pytest-playwright's own arguments are cached once per session, whichever test
     directory asked first (the dashboards' tests use another server)."""
-    return {**browser_context_args, "viewport": {"width": 960, "height": 720}, "device_scale_factor": 2,
-            "base_url": live_server.url}
+    return {
+        **browser_context_args,
+        "viewport": {"width": 960, "height": 720},
+        "device_scale_factor": 2,
+        "base_url": live_server.url,
+    }
 
 
 @pytest.fixture(scope="session")
 def live_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[LiveServer]:
     server = LiveServer(
         tmp_path_factory.mktemp("server"),
-        env={"DEMOSHAPE_PAUSE_TIMEOUT": str(PAUSE_TIMEOUT), "DEMOSHAPE_SESSIONS_PER_MINUTE": "1000",
-             "DEMOSHAPE_EMBEDDED_WORKER": "false"},
+        env={
+            "DEMOSHAPE_PAUSE_TIMEOUT": str(PAUSE_TIMEOUT),
+            "DEMOSHAPE_SESSIONS_PER_MINUTE": "1000",
+            "DEMOSHAPE_EMBEDDED_WORKER": "false",
+        },
         fast=False,
     ).start()
     try:

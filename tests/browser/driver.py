@@ -106,7 +106,10 @@ def verify_all(server: LiveServer) -> dict[str, Any]:
     exe = Path(sys.executable).with_name("demoshape")
     out = subprocess.run(
         [str(exe), "verify", "--database", server.database, "--json"],
-        capture_output=True, text=True, timeout=60, check=False,
+        capture_output=True,
+        text=True,
+        timeout=60,
+        check=False,
     )
     assert out.returncode == 0, out.stdout + out.stderr
     report = json.loads(out.stdout.strip().splitlines()[-1])

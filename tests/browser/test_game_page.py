@@ -118,9 +118,7 @@ def test_play_record_replay_and_restart(page: Page, live_server: LiveServer, scr
     assert page.demoshape_errors == []  # type: ignore[attr-defined]
 
 
-def test_reconnects_after_the_server_drops_the_socket(
-    page: Page, live_server: LiveServer, screenshots: Path
-) -> None:
+def test_reconnects_after_the_server_drops_the_socket(page: Page, live_server: LiveServer, screenshots: Path) -> None:
     open_page(page, live_server)
     player = _unique("Grace")
     enter_name(page, player)

@@ -26,18 +26,21 @@ def test_round_trip_keeps_every_value_and_the_states_replay() -> None:
     assert again.episodes[0].arrays() == {k: v.tolist() for k, v in back[0].arrays.items()}
 
 
-@pytest.mark.parametrize(("change", "field", "message"), [
-    (lambda d: d.pop("success"), "success", "missing"),
-    (lambda d: d.update(success="yes"), "success", "expected true or false"),
-    (lambda d: d.update(source="robot"), "source", "expected one of"),
-    (lambda d: d.update(seed=-1), "seed", "expected 0 <= seed"),
-    (lambda d: d.update(dx=d["dx"][:-1]), "dx", "entries"),
-    (lambda d: d.update(flap=[2] * len(d["flap"])), "flap", "0 or 1"),
-    (lambda d: d.update(y=["a"] * len(d["y"])), "y", "finite numbers"),
-    (lambda d: d.update(physics={"gravity": "down"}), "physics", "finite number"),
-    (lambda d: d.update(physics={"warp": 1}), "physics", "unknown physics"),
-    (lambda d: d.update(t=[]), "t", "at least one state"),
-])
+@pytest.mark.parametrize(
+    ("change", "field", "message"),
+    [
+        (lambda d: d.pop("success"), "success", "missing"),
+        (lambda d: d.update(success="yes"), "success", "expected true or false"),
+        (lambda d: d.update(source="robot"), "source", "expected one of"),
+        (lambda d: d.update(seed=-1), "seed", "expected 0 <= seed"),
+        (lambda d: d.update(dx=d["dx"][:-1]), "dx", "entries"),
+        (lambda d: d.update(flap=[2] * len(d["flap"])), "flap", "0 or 1"),
+        (lambda d: d.update(y=["a"] * len(d["y"])), "y", "finite numbers"),
+        (lambda d: d.update(physics={"gravity": "down"}), "physics", "finite number"),
+        (lambda d: d.update(physics={"warp": 1}), "physics", "unknown physics"),
+        (lambda d: d.update(t=[]), "t", "at least one state"),
+    ],
+)
 def test_a_bad_line_is_named_with_its_field(change, field: str, message: str) -> None:
     good = _line()
     bad = _line()

@@ -30,12 +30,24 @@ def test_kernel_equals_the_python_reference_bit_for_bit(shaped: bool, epsilon: f
     q = q0[None].copy()
     rng = qlearning.seed_states(9, 1)
     seed = int(rng[0])
-    returns, steps = qlearning.learn(q, rng, nxt, rew, terminal, phi, start, 0.1, 0.99, epsilon, 30, 20_000,
-                                     parallel=False)
+    returns, steps = qlearning.learn(
+        q, rng, nxt, rew, terminal, phi, start, 0.1, 0.99, epsilon, 30, 20_000, parallel=False
+    )
     ref_q = q0.tolist()
     ref_returns, ref_steps, ref_state = qlearning.learn_python(
-        ref_q, seed, nxt.tolist(), rew.tolist(), goal, None if phi is None else phi.tolist(), start, 0.1, 0.99,
-        epsilon, 30, 20_000)
+        ref_q,
+        seed,
+        nxt.tolist(),
+        rew.tolist(),
+        goal,
+        None if phi is None else phi.tolist(),
+        start,
+        0.1,
+        0.99,
+        epsilon,
+        30,
+        20_000,
+    )
     assert returns[0].tolist() == ref_returns
     assert steps[0].tolist() == ref_steps
     assert q[0].tolist() == ref_q

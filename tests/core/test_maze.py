@@ -46,17 +46,20 @@ def test_the_default_is_the_papers_60_by_60() -> None:
     assert sum(row.count("C") for row in m.grid) > 300
 
 
-@pytest.mark.parametrize(("text", "message"), [
-    ("S.x\n..G\n", "line 1, column 3: unknown character 'x'"),
-    ("...\n..G\n", "no start"),
-    ("S..\n...\n", "no goal"),
-    ("S.S\n..G\n", "line 1, column 3: a second 'S'"),
-    ("S..\n..\n..G\n", "line 2 has 2 columns"),
-    ("S.C\nCCC\n.CG\n", "line 3, column 3: the goal cannot be reached"),
-    ("SWG\n", "line 1, column 3: the goal cannot be reached"),
-    ("S.1.G\n", "beacons ['2', '3', '4', '5'] are missing"),
-    ("# only comments\n", "no rows"),
-])
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("S.x\n..G\n", "line 1, column 3: unknown character 'x'"),
+        ("...\n..G\n", "no start"),
+        ("S..\n...\n", "no goal"),
+        ("S.S\n..G\n", "line 1, column 3: a second 'S'"),
+        ("S..\n..\n..G\n", "line 2 has 2 columns"),
+        ("S.C\nCCC\n.CG\n", "line 3, column 3: the goal cannot be reached"),
+        ("SWG\n", "line 1, column 3: the goal cannot be reached"),
+        ("S.1.G\n", "beacons ['2', '3', '4', '5'] are missing"),
+        ("# only comments\n", "no rows"),
+    ],
+)
 def test_bad_layouts_name_the_problem(text: str, message: str) -> None:
     with pytest.raises(LayoutError, match=message.replace("[", r"\[").replace("]", r"\]")):
         parse(text)

@@ -13,15 +13,29 @@ from demoshape.core import statistics
 from demoshape.core.experiment import LearningSettings
 from demoshape.core.study import StudyConfig, bot_demonstrations, plan, results_document, run_study
 
-SMALL = StudyConfig(maze="cliff-walk", demos=(3, 6), radii=(0.0, 2.0), fig6_radius=2.0,
-                    learning=LearningSettings(runs=6, episodes=30), source_rl_ticks=200_000)
+SMALL = StudyConfig(
+    maze="cliff-walk",
+    demos=(3, 6),
+    radii=(0.0, 2.0),
+    fig6_radius=2.0,
+    learning=LearningSettings(runs=6, episodes=30),
+    source_rl_ticks=200_000,
+)
 
 
 def test_plan_covers_both_sweeps_without_duplicates() -> None:
     analyses, conditions = plan(SMALL)
     names = [c[0] for c in conditions]
-    assert names == ["none", "init d=3 r=2", "init d=6 r=2", "init d=6 r=0", "rl-value", "shaping d=6 r=2",
-                     "flat d=6 r=2", "reward-only"]
+    assert names == [
+        "none",
+        "init d=3 r=2",
+        "init d=6 r=2",
+        "init d=6 r=0",
+        "rl-value",
+        "shaping d=6 r=2",
+        "flat d=6 r=2",
+        "reward-only",
+    ]
     assert analyses == [(3, 2.0), (6, 2.0), (6, 0.0)]
 
 
@@ -69,23 +83,61 @@ def test_settle_episode() -> None:
 
 def test_reproduce_and_analyze_from_the_command_line(tmp_path: Path) -> None:
     out = tmp_path / "run"
-    code = cli.main(["reproduce", "--maze", "cliff-walk", "--runs", "4", "--episodes", "12", "--demos", "3,5",
-                     "--radii", "0,2", "--out", str(out), "--quiet"])
+    code = cli.main(
+        [
+            "reproduce",
+            "--maze",
+            "cliff-walk",
+            "--runs",
+            "4",
+            "--episodes",
+            "12",
+            "--demos",
+            "3,5",
+            "--radii",
+            "0,2",
+            "--out",
+            str(out),
+            "--quiet",
+        ]
+    )
     assert code == 0
     doc = json.loads((out / "results.json").read_text())
     assert doc["config"]["learning"]["runs"] == 4
     report = (out / "report.html").read_text()
     assert "Fig. 6" in report and "<script" in report
-    assert "<script src" not in report.replace(" type=\"text/javascript\"", "")  # plotly.js is inlined
+    assert "<script src" not in report.replace(' type="text/javascript"', "")  # plotly.js is inlined
     # its demonstrations feed both commands again
     again = tmp_path / "again"
-    assert cli.main(["reproduce", "--maze", "cliff-walk", "--runs", "4", "--episodes", "12", "--demos", "3,5",
-                     "--radii", "0,2", "--demos-file", str(out / "demos.jsonl"), "--out", str(again),
-                     "--quiet"]) == 0
+    assert (
+        cli.main(
+            [
+                "reproduce",
+                "--maze",
+                "cliff-walk",
+                "--runs",
+                "4",
+                "--episodes",
+                "12",
+                "--demos",
+                "3,5",
+                "--radii",
+                "0,2",
+                "--demos-file",
+                str(out / "demos.jsonl"),
+                "--out",
+                str(again),
+                "--quiet",
+            ]
+        )
+        == 0
+    )
     first = json.loads((again / "results.json").read_text())
     assert [c["mean_return"] for c in first["conditions"]] == [c["mean_return"] for c in doc["conditions"]]
-    assert cli.main(["analyze", "--demos-file", str(out / "demos.jsonl"), "--radius", "2",
-                     "--out", str(tmp_path / "an")]) == 0
+    assert (
+        cli.main(["analyze", "--demos-file", str(out / "demos.jsonl"), "--radius", "2", "--out", str(tmp_path / "an")])
+        == 0
+    )
     analysis = json.loads((tmp_path / "an" / "analysis.json").read_text())
     d = analysis["domain"]
     assert (d["x_min"], d["x_max"], d["y_min"], d["y_max"]) == (0, 80, -100, 100)
@@ -105,8 +157,29 @@ def test_reproduce_refuses_too_few_demonstrations(tmp_path: Path, capsys: pytest
 
     path = tmp_path / "few.jsonl"
     demos_format.write(str(path), bot_demonstrations(2))
-    assert cli.main(["reproduce", "--demos-file", str(path), "--demos", "5", "--radii", "1", "--runs", "2",
-                     "--episodes", "2", "--maze", "cliff-walk", "--out", str(tmp_path / "o"), "--quiet"]) == 2
+    assert (
+        cli.main(
+            [
+                "reproduce",
+                "--demos-file",
+                str(path),
+                "--demos",
+                "5",
+                "--radii",
+                "1",
+                "--runs",
+                "2",
+                "--episodes",
+                "2",
+                "--maze",
+                "cliff-walk",
+                "--out",
+                str(tmp_path / "o"),
+                "--quiet",
+            ]
+        )
+        == 2
+    )
     assert "needs 5 successful demonstrations" in capsys.readouterr().err
 
 

@@ -12,13 +12,16 @@ from demoshape.core.agent_space import AgentSpace, beacons_around
 from demoshape.core.value_model import fit
 from demoshape.core.visits import Domain, count_visits, count_visits_brute, disc_offsets
 
-points = hnp.arrays(np.float64, st.tuples(st.integers(0, 60), st.just(2)),
-                    elements=st.floats(-14, 14, allow_nan=False))
+points = hnp.arrays(np.float64, st.tuples(st.integers(0, 60), st.just(2)), elements=st.floats(-14, 14, allow_nan=False))
 
 
 @settings(max_examples=80, deadline=None)
-@given(pts=points, radius=st.sampled_from([0.0, 0.5, 1.0, 1.5, 2.0, 3.7, 5.0]),
-       x0=st.integers(-5, 0), y0=st.integers(-5, 0))
+@given(
+    pts=points,
+    radius=st.sampled_from([0.0, 0.5, 1.0, 1.5, 2.0, 3.7, 5.0]),
+    x0=st.integers(-5, 0),
+    y0=st.integers(-5, 0),
+)
 def test_fast_counts_equal_the_brute_force(pts: np.ndarray, radius: float, x0: int, y0: int) -> None:
     domain = Domain(x0, x0 + 9, y0, y0 + 7)
     np.testing.assert_array_equal(count_visits(pts, domain, radius), count_visits_brute(pts, domain, radius))

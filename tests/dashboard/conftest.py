@@ -64,8 +64,12 @@ def browser_type_launch_args(browser_type_launch_args: dict[str, Any]) -> dict[s
 def browser_context_args(browser_context_args: dict[str, Any], dash_server: LiveServer) -> dict[str, Any]:
     """A laptop screen, and this server: pytest-playwright caches its own arguments (and the ``base_url`` in them)
     once per session, so after the game page's tests they would point the page at that other server."""
-    return {**browser_context_args, "viewport": {"width": 1366, "height": 900}, "accept_downloads": True,
-            "base_url": dash_server.url}
+    return {
+        **browser_context_args,
+        "viewport": {"width": 1366, "height": 900},
+        "accept_downloads": True,
+        "base_url": dash_server.url,
+    }
 
 
 @pytest.fixture(scope="session")

@@ -100,16 +100,29 @@ def test_token_forms_progress_curves_and_compare(page: Page, dash_server: LiveSe
 
     # a second run (through the API) and the compare page overlays both
     first = page.url.split("id=")[1]
-    other = wait_job(dash_server, submit(dash_server, "/api/runs", {
-        "name": "cliff walk, seed 9", "maze": "cliff-walk", "conditions": ["none"], "runs": 8, "episodes": 40,
-        "seed": 9})["id"])
+    other = wait_job(
+        dash_server,
+        submit(
+            dash_server,
+            "/api/runs",
+            {
+                "name": "cliff walk, seed 9",
+                "maze": "cliff-walk",
+                "conditions": ["none"],
+                "runs": 8,
+                "episodes": 40,
+                "seed": 9,
+            },
+        )["id"],
+    )
     assert other["status"] == "succeeded"
     page.click("nav >> text=Compare")
     page.check(f"#compare-runs input[value='{first}']")
     page.check(f"#compare-runs input[value='{other['links']['run'].rsplit('/', 1)[1]}']")
     page.wait_for_function("document.querySelector('#fig-compare')?.data?.length >= 4")
-    means = page.evaluate("document.querySelector('#fig-compare').data.filter(t => t.fill !== 'toself')"
-                          ".map(t => [t.name, t.line.dash])")
+    means = page.evaluate(
+        "document.querySelector('#fig-compare').data.filter(t => t.fill !== 'toself').map(t => [t.name, t.line.dash])"
+    )
     assert {dash for _, dash in means} == {"solid", "dash"}
     assert any(name.startswith("cliff walk, seed 9: none") for name, _ in means)
     _shot(page, screenshots, "compare")

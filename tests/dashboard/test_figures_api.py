@@ -61,8 +61,12 @@ def _paths(ids: dict[str, str]) -> list[str]:
 
 
 def test_every_figure_needs_the_token(dash_server: LiveServer, done: dict[str, str]) -> None:
-    for path in [*_paths(done), "/api/dashboard/players", "/api/dashboard/mazes",
-                 f"/api/dashboard/runs/{done['run']}/summary"]:
+    for path in [
+        *_paths(done),
+        "/api/dashboard/players",
+        "/api/dashboard/mazes",
+        f"/api/dashboard/runs/{done['run']}/summary",
+    ]:
         assert httpx.get(dash_server.url + path).status_code == 401, path
         r = httpx.get(dash_server.url + path, headers={"Authorization": "Bearer nope"})
         assert r.status_code == 403 and r.json()["error"]["code"] == "invalid_token", path
@@ -91,8 +95,9 @@ def test_curves_have_a_band_and_a_mean_per_condition(client: httpx.Client, done:
 
 
 def test_compare_overlays_both_runs(client: httpx.Client, done: dict[str, str]) -> None:
-    doc = _figure(client.get("/api/figures/compare", params={"run": [done["run"], done["other"]],
-                                                             "condition": ["none"]}))
+    doc = _figure(
+        client.get("/api/figures/compare", params={"run": [done["run"], done["other"]], "condition": ["none"]})
+    )
     means = [t for t in doc["data"] if t.get("fill") is None]
     assert len(means) == 2 and {t["line"]["dash"] for t in means} == {"solid", "dash"}
 
@@ -111,20 +116,31 @@ def test_summary_lists_the_conditions(client: httpx.Client, done: dict[str, str]
     assert doc["config"]["learning"]["runs"] == RUN["runs"]
 
 
-@pytest.mark.parametrize("path", [
-    "/api/figures/analysis/nope/fit", "/api/figures/analysis/nope/counts", "/api/figures/analysis/nope/values",
-    "/api/figures/run/nope/curves", "/api/figures/run/nope/policy", "/api/figures/run/nope/values",
-    "/api/figures/compare?run=nope", "/api/dashboard/runs/nope/summary", "/api/figures/run/" + "x" * 200 + "/curves",
-])
+@pytest.mark.parametrize(
+    "path",
+    [
+        "/api/figures/analysis/nope/fit",
+        "/api/figures/analysis/nope/counts",
+        "/api/figures/analysis/nope/values",
+        "/api/figures/run/nope/curves",
+        "/api/figures/run/nope/policy",
+        "/api/figures/run/nope/values",
+        "/api/figures/compare?run=nope",
+        "/api/dashboard/runs/nope/summary",
+        "/api/figures/run/" + "x" * 200 + "/curves",
+    ],
+)
 def test_unknown_ids_are_404(client: httpx.Client, path: str) -> None:
     r = client.get(path)
     assert r.status_code == 404 and r.json()["error"]["code"] == "not_found", r.text
 
 
 def test_unknown_condition_radius_and_maze_are_404(client: httpx.Client, done: dict[str, str]) -> None:
-    for path in (f"/api/figures/run/{done['run']}/policy?condition=nope",
-                 f"/api/figures/analysis/{done['analysis']}/counts?radius=7",
-                 f"/api/figures/analysis/{done['analysis']}/values?maze=nope"):
+    for path in (
+        f"/api/figures/run/{done['run']}/policy?condition=nope",
+        f"/api/figures/analysis/{done['analysis']}/counts?radius=7",
+        f"/api/figures/analysis/{done['analysis']}/values?maze=nope",
+    ):
         assert client.get(path).status_code == 404, path
     assert client.get(f"/api/figures/run/{done['run']}/values?condition=none&which=initial_value").status_code == 404
 

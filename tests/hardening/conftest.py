@@ -13,8 +13,10 @@ from tests.support.live import LiveServer
 
 def fill(server: LiveServer) -> None:
     """Two imported demonstrator games (players ann and bob), so that reads find something."""
-    text = dumps(from_game(play(11, 12, max_ticks=1500), "game-ann", "ann", "human")
-                 + from_game(play(15, 16, max_ticks=1500), "game-bob", "bob", "bot"))
+    text = dumps(
+        from_game(play(11, 12, max_ticks=1500), "game-ann", "ann", "human")
+        + from_game(play(15, 16, max_ticks=1500), "game-bob", "bob", "bot")
+    )
     with server.client() as c:
         r = c.post("/api/demonstrations/import", content=text, headers=server.researcher())
         assert r.status_code == 201, r.text

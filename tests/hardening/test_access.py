@@ -25,8 +25,12 @@ from demoshape.tools.devserver import free_port, wait_healthy
 from tests.support.live import FAST, LiveServer, recv_json, recv_type
 
 OPENAPI = create_app(Settings()).openapi()
-RESEARCHER_OPS = [(method.upper(), path) for path, item in OPENAPI["paths"].items()
-                  for method, op in item.items() if op.get("security")]
+RESEARCHER_OPS = [
+    (method.upper(), path)
+    for path, item in OPENAPI["paths"].items()
+    for method, op in item.items()
+    if op.get("security")
+]
 """Every operation the schema marks as needing the researcher token."""
 
 
@@ -44,8 +48,10 @@ def _call(c: httpx.Client, method: str, path: str, headers: dict[str, str]) -> h
 
 
 def test_the_schema_marks_the_researcher_operations() -> None:
-    assert set(RESEARCHER_OPS) >= {("POST", "/api/demonstrations/import"),
-                                   ("DELETE", "/api/demonstrations/{episode_id}")}
+    assert set(RESEARCHER_OPS) >= {
+        ("POST", "/api/demonstrations/import"),
+        ("DELETE", "/api/demonstrations/{episode_id}"),
+    }
 
 
 def test_every_researcher_operation_refuses_missing_wrong_and_player_tokens(server: LiveServer) -> None:
@@ -116,8 +122,13 @@ def test_the_socket_takes_pages_from_the_same_host_only_by_default(server: LiveS
     async def main() -> None:
         assert await _origin_result(url, None) == "hello"  # not a browser
         assert await _origin_result(url, f"http://127.0.0.1:{server.port}") == "hello"
-        for evil in ("http://evil.example", f"http://127.0.0.1:{server.port + 1}", "null",
-                     f"http://127.0.0.1:{server.port}.evil.example", "file://"):
+        for evil in (
+            "http://evil.example",
+            f"http://127.0.0.1:{server.port + 1}",
+            "null",
+            f"http://127.0.0.1:{server.port}.evil.example",
+            "file://",
+        ):
             assert await _origin_result(url, evil) == "forbidden_origin", evil
 
     asyncio.run(main())
@@ -161,8 +172,10 @@ def test_tokens_are_compared_in_constant_time(monkeypatch: pytest.MonkeyPatch) -
 
     from types import SimpleNamespace
 
-    request = SimpleNamespace(headers={"authorization": "Bearer guess"},
-                              app=SimpleNamespace(state=SimpleNamespace(researcher_token="the-real-token")))
+    request = SimpleNamespace(
+        headers={"authorization": "Bearer guess"},
+        app=SimpleNamespace(state=SimpleNamespace(researcher_token="the-real-token")),
+    )
     with pytest.raises(Exception, match="researcher token"):
         deps.require_researcher(request)  # type: ignore[arg-type]
     assert calls == [(b"guess", b"the-real-token")]
@@ -177,12 +190,21 @@ def test_no_token_ever_reaches_the_logs(tmp_path: Path) -> None:
     tokens appears in anything it printed."""
     port = free_port()
     token = "researcher-" + os.urandom(12).hex()
-    env = {**os.environ, **FAST, "DEMOSHAPE_DATA_DIR": str(tmp_path), "DEMOSHAPE_RESEARCHER_TOKEN": token,
-           "DEMOSHAPE_LOG_LEVEL": "debug"}
+    env = {
+        **os.environ,
+        **FAST,
+        "DEMOSHAPE_DATA_DIR": str(tmp_path),
+        "DEMOSHAPE_RESEARCHER_TOKEN": token,
+        "DEMOSHAPE_LOG_LEVEL": "debug",
+    }
     log = tmp_path / "server.log"
     with log.open("wb") as out:
-        proc = subprocess.Popen([sys.executable, "-m", "demoshape.cli", "serve", "--port", str(port)], env=env,
-                                stdout=out, stderr=subprocess.STDOUT)
+        proc = subprocess.Popen(
+            [sys.executable, "-m", "demoshape.cli", "serve", "--port", str(port)],
+            env=env,
+            stdout=out,
+            stderr=subprocess.STDOUT,
+        )
     url = f"http://127.0.0.1:{port}"
     secrets_seen: list[str] = [token]
     try:
@@ -200,9 +222,11 @@ def test_no_token_ever_reaches_the_logs(tmp_path: Path) -> None:
 
         async def sockets() -> None:
             ws_base = f"ws://127.0.0.1:{port}/api/play"
-            for q in (f"session={s['session_id']}&token={s['token']}",
-                      f"session={s['session_id']}&token={other['token']}",
-                      f"session={s['session_id']}&token={wrong}"):
+            for q in (
+                f"session={s['session_id']}&token={s['token']}",
+                f"session={s['session_id']}&token={other['token']}",
+                f"session={s['session_id']}&token={wrong}",
+            ):
                 async with connect(f"{ws_base}?{q}", compression=None) as ws:
                     first = await recv_json(ws)
                     if first["type"] == "hello":
@@ -243,8 +267,11 @@ def test_player_text_comes_back_as_json_only(server: LiveServer) -> None:
 
 
 def test_cors_is_closed_unless_configured(server: LiveServer, tmp_path: Path) -> None:
-    preflight = {"Origin": "https://evil.example", "Access-Control-Request-Method": "DELETE",
-                 "Access-Control-Request-Headers": "authorization"}
+    preflight = {
+        "Origin": "https://evil.example",
+        "Access-Control-Request-Method": "DELETE",
+        "Access-Control-Request-Headers": "authorization",
+    }
     with server.client() as c:
         for path in ("/api/demonstrations", "/api/sessions", "/api/demonstrations/g:0"):
             r = c.options(path, headers=preflight)
@@ -254,8 +281,10 @@ def test_cors_is_closed_unless_configured(server: LiveServer, tmp_path: Path) ->
     live = LiveServer(tmp_path, env={"DEMOSHAPE_CORS_ORIGINS": "https://lab.example"}).start()
     try:
         with live.client() as c:
-            r = c.options("/api/demonstrations", headers={**preflight, "Origin": "https://lab.example",
-                                                          "Access-Control-Request-Method": "GET"})
+            r = c.options(
+                "/api/demonstrations",
+                headers={**preflight, "Origin": "https://lab.example", "Access-Control-Request-Method": "GET"},
+            )
             assert r.status_code == 200 and r.headers["access-control-allow-origin"] == "https://lab.example"
             r = c.get("/api/stats", headers={"Origin": "https://lab.example"})
             assert r.headers["access-control-allow-origin"] == "https://lab.example"

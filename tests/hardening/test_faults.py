@@ -43,13 +43,13 @@ def _consistent(database: str) -> dict[str, int]:
             if database.startswith("sqlite"):
                 assert conn.execute(text("PRAGMA integrity_check")).scalar() == "ok"
                 assert conn.execute(text("PRAGMA foreign_key_check")).all() == []
-            orphans = conn.execute(text(
-                "SELECT count(*) FROM episodes e LEFT JOIN games g ON e.game_id = g.id WHERE g.id IS NULL"
-            )).scalar()
+            orphans = conn.execute(
+                text("SELECT count(*) FROM episodes e LEFT JOIN games g ON e.game_id = g.id WHERE g.id IS NULL")
+            ).scalar()
             assert orphans == 0
-            orphan_games = conn.execute(text(
-                "SELECT count(*) FROM games g LEFT JOIN players p ON g.player_id = p.id WHERE p.id IS NULL"
-            )).scalar()
+            orphan_games = conn.execute(
+                text("SELECT count(*) FROM games g LEFT JOIN players p ON g.player_id = p.id WHERE p.id IS NULL")
+            ).scalar()
             assert orphan_games == 0
         with make_sessionmaker(engine)() as db:
             episodes = 0
@@ -75,10 +75,14 @@ async def _play_then_kill(live: LiveServer, bots: int, seconds: float, kill_afte
 
 
 @pytest.mark.parametrize("backend", ["sqlite", "postgresql"])
-def test_repeated_sigkill_loses_no_acknowledged_episode(tmp_path: Path, backend: str,
-                                                       request: pytest.FixtureRequest) -> None:
-    database = (request.getfixturevalue("postgres").new_database() if backend == "postgresql"
-                else f"sqlite:///{tmp_path / 'demoshape.sqlite3'}")
+def test_repeated_sigkill_loses_no_acknowledged_episode(
+    tmp_path: Path, backend: str, request: pytest.FixtureRequest
+) -> None:
+    database = (
+        request.getfixturevalue("postgres").new_database()
+        if backend == "postgresql"
+        else f"sqlite:///{tmp_path / 'demoshape.sqlite3'}"
+    )
     live = LiveServer(tmp_path, database=database, env={"DEMOSHAPE_TICK_RATE": "120"})
     rng = random.Random(6)
     acked: set[str] = set()
@@ -111,10 +115,13 @@ class StoppableCluster(Cluster):
         self._run(str(self.bindir / "pg_ctl"), "-D", str(self.data), "-m", "fast", "-w", "stop")
 
     def resume(self) -> None:
-        opts = (f"-c listen_addresses=127.0.0.1 -p {self.port} -c unix_socket_directories='' -c fsync=off "
-                "-c max_connections=200")
-        self._run(str(self.bindir / "pg_ctl"), "-D", str(self.data), "-w", "-l", str(self.root / "log"),
-                  "-o", opts, "start")
+        opts = (
+            f"-c listen_addresses=127.0.0.1 -p {self.port} -c unix_socket_directories='' -c fsync=off "
+            "-c max_connections=200"
+        )
+        self._run(
+            str(self.bindir / "pg_ctl"), "-D", str(self.data), "-w", "-l", str(self.root / "log"), "-o", opts, "start"
+        )
 
     def remove(self) -> None:
         try:

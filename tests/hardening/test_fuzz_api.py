@@ -67,8 +67,10 @@ def _sent_query_is_valid(case: Any, url: str) -> bool:
         return False
     if any(p.get("required") and n not in names for n, p in declared.items()):
         return False
-    return all(any(Draft202012Validator(declared[k].get("schema", {})).is_valid(v) for v in _as_received(text))
-               for k, text in sent)
+    return all(
+        any(Draft202012Validator(declared[k].get("schema", {})).is_valid(v) for v in _as_received(text))
+        for k, text in sent
+    )
 
 
 def _excluded(case: Any, sent_url: str | None = None) -> list[Any]:
@@ -84,8 +86,12 @@ def _excluded(case: Any, sent_url: str | None = None) -> list[Any]:
     return out
 
 
-FUZZ = settings(max_examples=EXAMPLES, deadline=None, suppress_health_check=list(HealthCheck),
-                derandomize=not os.environ.get("DEMOSHAPE_FUZZ_RANDOM"))
+FUZZ = settings(
+    max_examples=EXAMPLES,
+    deadline=None,
+    suppress_health_check=list(HealthCheck),
+    derandomize=not os.environ.get("DEMOSHAPE_FUZZ_RANDOM"),
+)
 """The same examples on every run (CI must not turn red by chance); ``DEMOSHAPE_FUZZ_RANDOM=1`` explores anew."""
 
 

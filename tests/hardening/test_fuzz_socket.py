@@ -28,8 +28,16 @@ from demoshape.tools.wsclient import OP_BINARY, OP_CLOSE, OP_CONT, OP_PING, OP_T
 from tests.support.live import LiveServer
 
 MESSAGE_TYPES = {"hello", "game", "state", "stored", "over", "paused", "resumed", "pong", "error"}
-ERROR_CODES = {"bad_json", "bad_message", "unknown_type", "no_game", "game_in_progress", "paused",
-               "message_too_big", "flood"}
+ERROR_CODES = {
+    "bad_json",
+    "bad_message",
+    "unknown_type",
+    "no_game",
+    "game_in_progress",
+    "paused",
+    "message_too_big",
+    "flood",
+}
 CLOSE_CODES = {1000, 1001, 1002, 1007, 1009, 4429, None}
 """Documented close codes (1002: broken framing, 1007: text that is not UTF-8; None: the server dropped the
 TCP connection of a client that broke the framing)."""
@@ -85,8 +93,10 @@ class Witness:
 
 @pytest.fixture(scope="module")
 def arena(tmp_path_factory: pytest.TempPathFactory) -> Iterator[tuple[LiveServer, str, Loop, Witness]]:
-    live = LiveServer(tmp_path_factory.mktemp("fuzz-socket"),
-                      env={"DEMOSHAPE_TICK_RATE": "60", "DEMOSHAPE_MAX_MESSAGES_PER_SECOND": "200"}).start()
+    live = LiveServer(
+        tmp_path_factory.mktemp("fuzz-socket"),
+        env={"DEMOSHAPE_TICK_RATE": "60", "DEMOSHAPE_MAX_MESSAGES_PER_SECOND": "200"},
+    ).start()
     loop = Loop()
     witness = Witness()
     witness.sock = loop.run(open_socket(live.play_url(live.session("witness")), witness.on_text))
@@ -117,8 +127,9 @@ async def _exchange(url: str, frames: list[bytes], expect_open: bool) -> tuple[l
         await asyncio.sleep(0)
 
 
-async def _talk(sock: RawSocket, got: list[bytes], frames: list[bytes],
-                expect_open: bool) -> tuple[list[dict[str, Any]], int | None]:
+async def _talk(
+    sock: RawSocket, got: list[bytes], frames: list[bytes], expect_open: bool
+) -> tuple[list[dict[str, Any]], int | None]:
     for f in frames:
         sock.send_raw(f)
     marker = f"marker-{time.monotonic_ns()}"
@@ -164,10 +175,12 @@ def _after(arena: tuple[LiveServer, str, Loop, Witness]) -> None:
 
 # --- strategies -------------------------------------------------------------------------------------------
 
-TYPES = st.sampled_from(["start", "flap", "pause", "resume", "end", "ping", "hello", "state", "", "FLAP",
-                         "start\x00", "\u202e", "x" * 300])
+TYPES = st.sampled_from(
+    ["start", "flap", "pause", "resume", "end", "ping", "hello", "state", "", "FLAP", "start\x00", "\u202e", "x" * 300]
+)
 HUGE = st.sampled_from([2**63, -(2**63) - 1, 10**400, 1e308, -1e308, 0.1 + 0.2]).map(str) | st.sampled_from(
-    ["1e999999", "-1e999999", "1" * 900, "NaN", "Infinity", "-0"])
+    ["1e999999", "-1e999999", "1" * 900, "NaN", "Infinity", "-0"]
+)
 JSON = st.recursive(
     st.none() | st.booleans() | st.integers() | st.floats(allow_nan=False) | st.text(max_size=20),
     lambda inner: st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=8), inner, max_size=4),
@@ -199,8 +212,9 @@ def messages(draw: st.DrawFn) -> bytes:
 
 @settings(max_examples=150, deadline=None, suppress_health_check=list(HealthCheck))
 @given(st.lists(messages(), min_size=1, max_size=5), st.booleans())
-def test_protocol_messages_get_documented_answers(arena: tuple[LiveServer, str, Loop, Witness],
-                                                  payloads: list[bytes], binary: bool) -> None:
+def test_protocol_messages_get_documented_answers(
+    arena: tuple[LiveServer, str, Loop, Witness], payloads: list[bytes], binary: bool
+) -> None:
     _, url, loop, witness = arena
     witness.reset_gap()
     frames = [frame(p, OP_BINARY if binary else OP_TEXT) for p in payloads]
@@ -229,8 +243,9 @@ def frames(draw: st.DrawFn) -> bytes:
 
 @settings(max_examples=120, deadline=None, suppress_health_check=list(HealthCheck))
 @given(st.lists(frames(), min_size=1, max_size=4))
-def test_arbitrary_frames_close_with_documented_codes(arena: tuple[LiveServer, str, Loop, Witness],
-                                                      raw_frames: list[bytes]) -> None:
+def test_arbitrary_frames_close_with_documented_codes(
+    arena: tuple[LiveServer, str, Loop, Witness], raw_frames: list[bytes]
+) -> None:
     _, url, loop, witness = arena
     witness.reset_gap()
     STATS["arbitrary frames"] += len(raw_frames)

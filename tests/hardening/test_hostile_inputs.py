@@ -13,8 +13,19 @@ from demoshape.core.demonstrator import play
 from demoshape.core.demos_format import dumps, from_game
 from tests.support.live import LiveServer
 
-HOSTILE = ["%00", "a%00b", "%ED%A0%80", "%F0%9F%90%A6" * 50, "x" * 5000, "%27%3B--", "..%2F..%2Fetc%2Fpasswd",
-           "1e999", "99999999999999999999999999", "-1", "%3Cscript%3E"]
+HOSTILE = [
+    "%00",
+    "a%00b",
+    "%ED%A0%80",
+    "%F0%9F%90%A6" * 50,
+    "x" * 5000,
+    "%27%3B--",
+    "..%2F..%2Fetc%2Fpasswd",
+    "1e999",
+    "99999999999999999999999999",
+    "-1",
+    "%3Cscript%3E",
+]
 QUERY = ["player", "success", "source", "since", "until", "min_length", "game_id", "limit", "offset"]
 LISTS = ["/api/demonstrations", "/api/demonstrations/export.jsonl", "/api/demonstrations/export.npz"]
 
@@ -33,8 +44,12 @@ def test_hostile_query_values_and_paths(live: LiveServer) -> None:
                 for name in QUERY:
                     _ok(c.get(f"{path}?{name}={value}"), f"{path}?{name}={value}")
                     tried += 1
-            for path in (f"/api/games/{value}", f"/api/demonstrations/{value}", f"/api/demonstrations/{value}:1",
-                         f"/api/demonstrations/game-ann:{value}"):
+            for path in (
+                f"/api/games/{value}",
+                f"/api/demonstrations/{value}",
+                f"/api/demonstrations/{value}:1",
+                f"/api/demonstrations/game-ann:{value}",
+            ):
                 _ok(c.get(path), path)
                 _ok(c.delete(path, headers=live.researcher()), "DELETE " + path)
                 tried += 2
@@ -59,8 +74,9 @@ def test_hostile_query_values_and_paths(live: LiveServer) -> None:
 )
 def test_hostile_session_bodies(live: LiveServer, body: str) -> None:
     with live.client() as c:
-        r = c.post("/api/sessions", content=body.encode("utf-8", "surrogatepass"),
-                   headers={"Content-Type": "application/json"})
+        r = c.post(
+            "/api/sessions", content=body.encode("utf-8", "surrogatepass"), headers={"Content-Type": "application/json"}
+        )
         _ok(r, body[:40])
         assert r.status_code in (400, 422), r.text
 
@@ -68,14 +84,24 @@ def test_hostile_session_bodies(live: LiveServer, body: str) -> None:
 def test_hostile_imports(live: LiveServer) -> None:
     base = json.loads(dumps(from_game(play(3, 4, max_ticks=200), "g", "p", "human")).splitlines()[0])
     bodies = []
-    for field, value in [("player", "a\x00b"), ("game_id", "g\x00"), ("player", "x" * 70), ("seed", 2**70),
-                         ("seed", -(2**70)), ("episode_index", 10**30), ("physics", {"gravity": 1e309}),
-                         ("physics", []), ("success", "yes"), ("game_id", "")]:
+    for field, value in [
+        ("player", "a\x00b"),
+        ("game_id", "g\x00"),
+        ("player", "x" * 70),
+        ("seed", 2**70),
+        ("seed", -(2**70)),
+        ("episode_index", 10**30),
+        ("physics", {"gravity": 1e309}),
+        ("physics", []),
+        ("success", "yes"),
+        ("game_id", ""),
+    ]:
         bodies.append(json.dumps({**base, field: value}))
     bodies += ["[" * 50_000, '{"a":' * 3000 + "1" + "}" * 3000, "\x00\x01", "null", "[]", "{}"]
     with live.client() as c:
         for body in bodies:
-            r = c.post("/api/demonstrations/import", content=body.encode("utf-8", "surrogatepass"),
-                       headers=live.researcher())
+            r = c.post(
+                "/api/demonstrations/import", content=body.encode("utf-8", "surrogatepass"), headers=live.researcher()
+            )
             _ok(r, body[:60])
             assert r.status_code == 422, (body[:60], r.text)

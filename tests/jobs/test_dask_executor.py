@@ -6,8 +6,14 @@ from demoshape.core.experiment import LearningSettings
 from demoshape.core.study import StudyConfig, results_document, run_study
 from demoshape.server.jobs.dask_executor import DaskExecutor
 
-SMALL = StudyConfig(maze="cliff-walk", demos=(3,), radii=(1.0,), fig6_radius=1.0, source_rl_ticks=100_000,
-                    learning=LearningSettings(runs=6, episodes=20, seed=3))
+SMALL = StudyConfig(
+    maze="cliff-walk",
+    demos=(3,),
+    radii=(1.0,),
+    fig6_radius=1.0,
+    source_rl_ticks=100_000,
+    learning=LearningSettings(runs=6, episodes=20, seed=3),
+)
 
 
 def test_a_study_through_dask_equals_the_local_one(scheduler: str) -> None:
@@ -15,8 +21,9 @@ def test_a_study_through_dask_equals_the_local_one(scheduler: str) -> None:
     try:
         executor.client.wait_for_workers(1, timeout=60)
         seen: list[int] = []
-        remote = results_document(run_study(SMALL, executor=executor, runs_per_block=2,
-                                            progress=lambda _n, done, _t: seen.append(done)))
+        remote = results_document(
+            run_study(SMALL, executor=executor, runs_per_block=2, progress=lambda _n, done, _t: seen.append(done))
+        )
     finally:
         executor.close()
     local = results_document(run_study(SMALL))

@@ -18,8 +18,11 @@ from demoshape.storage import jobs as job_data
 from demoshape.storage.db import make_engine, make_sessionmaker
 from tests.support.live import LiveServer
 
-WORKER = {"DEMOSHAPE_EMBEDDED_WORKER": "true", "DEMOSHAPE_JOB_HEARTBEAT_SECONDS": "0.3",
-          "DEMOSHAPE_JOB_STALE_SECONDS": "2"}
+WORKER = {
+    "DEMOSHAPE_EMBEDDED_WORKER": "true",
+    "DEMOSHAPE_JOB_HEARTBEAT_SECONDS": "0.3",
+    "DEMOSHAPE_JOB_STALE_SECONDS": "2",
+}
 RUN = {"maze": "cliff-walk", "demos": [5, 20], "runs": 6, "episodes": 25, "seed": 4}
 
 
@@ -31,8 +34,13 @@ def _import_demos(server: LiveServer, wins: int = 30) -> list[demos_format.Demon
     return demos
 
 
-def _wait(server: LiveServer, job_id: str, until: tuple[str, ...] = ("succeeded", "failed", "cancelled"),
-          timeout: float = 120.0, seen: list[dict[str, Any]] | None = None) -> dict[str, Any]:
+def _wait(
+    server: LiveServer,
+    job_id: str,
+    until: tuple[str, ...] = ("succeeded", "failed", "cancelled"),
+    timeout: float = 120.0,
+    seen: list[dict[str, Any]] | None = None,
+) -> dict[str, Any]:
     end = time.monotonic() + timeout
     with server.client() as c:
         while time.monotonic() < end:
@@ -67,8 +75,7 @@ def server(request: pytest.FixtureRequest, tmp_path: Path) -> Iterator[LiveServe
     live.stop()
 
 
-def test_analysis_then_run_equals_reproduce_with_the_same_demonstrations(server: LiveServer,
-                                                                          tmp_path: Path) -> None:
+def test_analysis_then_run_equals_reproduce_with_the_same_demonstrations(server: LiveServer, tmp_path: Path) -> None:
     _import_demos(server)
     job = _submit(server, "/api/analyses", {"radii": [0, 2]})
     done = _wait(server, job["id"])
@@ -93,9 +100,33 @@ def test_analysis_then_run_equals_reproduce_with_the_same_demonstrations(server:
     demos_file = tmp_path / "export.jsonl"
     demos_file.write_text(export)
     out = tmp_path / "cli"
-    subprocess.run([sys.executable, "-m", "demoshape.cli", "reproduce", "--maze", "cliff-walk", "--demos", "5,20",
-                    "--radii", "0,2", "--runs", "6", "--episodes", "25", "--seed", "4", "--demos-file",
-                    str(demos_file), "--out", str(out), "--quiet"], check=True, capture_output=True)
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "demoshape.cli",
+            "reproduce",
+            "--maze",
+            "cliff-walk",
+            "--demos",
+            "5,20",
+            "--radii",
+            "0,2",
+            "--runs",
+            "6",
+            "--episodes",
+            "25",
+            "--seed",
+            "4",
+            "--demos-file",
+            str(demos_file),
+            "--out",
+            str(out),
+            "--quiet",
+        ],
+        check=True,
+        capture_output=True,
+    )
     cli = json.loads((out / "results.json").read_text())
     assert [c["name"] for c in served["conditions"]] == [c["name"] for c in cli["conditions"]]
     for a, b in zip(served["conditions"], cli["conditions"], strict=True):
@@ -107,8 +138,11 @@ def test_a_server_killed_during_a_run_finishes_it_after_restart(tmp_path: Path) 
     live = LiveServer(tmp_path / "data", env=WORKER).start()
     try:
         seen: list[dict[str, Any]] = []
-        job = _submit(live, "/api/runs", {"maze": "fig3", "conditions": ["none", "reward-only"], "runs": 40,
-                                          "episodes": 1500, "seed": 2})
+        job = _submit(
+            live,
+            "/api/runs",
+            {"maze": "fig3", "conditions": ["none", "reward-only"], "runs": 40, "episodes": 1500, "seed": 2},
+        )
         while not (seen and seen[-1]["status"] == "running" and seen[-1]["done"] >= seen[-1]["total"] * 0.1):
             assert not seen or seen[-1]["status"] in ("queued", "running"), seen[-1]
             _wait(live, job["id"], until=("running", "succeeded", "failed", "cancelled"), seen=seen)
@@ -167,8 +201,9 @@ def test_idempotency_keys_validation_and_tokens(tmp_path: Path) -> None:
         with live.client() as c:
             again = c.post("/api/runs", json=RUN, headers={**live.researcher(), "Idempotency-Key": "k-1"})
             assert again.status_code == 200 and again.json()["id"] == first["id"]
-            other = c.post("/api/runs", json={**RUN, "seed": 9},
-                           headers={**live.researcher(), "Idempotency-Key": "k-1"})
+            other = c.post(
+                "/api/runs", json={**RUN, "seed": 9}, headers={**live.researcher(), "Idempotency-Key": "k-1"}
+            )
             assert other.status_code == 409 and other.json()["error"]["code"] == "idempotency_conflict"
 
             bad = c.post("/api/runs", json={"layout": "S.x\n..G\n"}, headers=live.researcher())
@@ -180,9 +215,15 @@ def test_idempotency_keys_validation_and_tokens(tmp_path: Path) -> None:
             huge = c.post("/api/runs", json={"runs": 1000, "episodes": 1_000_000}, headers=live.researcher())
             assert huge.status_code == 422 and huge.json()["error"]["code"] == "too_much_work"
 
-            for method, path in [("post", "/api/runs"), ("post", "/api/analyses"), ("get", "/api/jobs"),
-                                 ("get", f"/api/jobs/{first['id']}"), ("delete", f"/api/jobs/{first['id']}"),
-                                 ("get", "/api/runs"), ("get", "/api/analyses")]:
+            for method, path in [
+                ("post", "/api/runs"),
+                ("post", "/api/analyses"),
+                ("get", "/api/jobs"),
+                ("get", f"/api/jobs/{first['id']}"),
+                ("delete", f"/api/jobs/{first['id']}"),
+                ("get", "/api/runs"),
+                ("get", "/api/analyses"),
+            ]:
                 for headers in ({}, {"Authorization": "Bearer wrong"}):
                     r = c.request(method, path, json=RUN if method == "post" else None, headers=headers)
                     assert r.status_code in (401, 403), (method, path, r.status_code)
@@ -197,8 +238,10 @@ def test_idempotency_keys_validation_and_tokens(tmp_path: Path) -> None:
 def test_the_same_run_through_dask_gives_identical_numbers(scheduler: str, tmp_path: Path) -> None:
     body = {**RUN, "conditions": ["none", "init", "reward-only"], "runs": 12}
     results = []
-    for name, env in (("local", WORKER), ("dask", {**WORKER, "DEMOSHAPE_DASK_SCHEDULER": scheduler,
-                                                    "DEMOSHAPE_DASK_RUNS_PER_TASK": "5"})):
+    for name, env in (
+        ("local", WORKER),
+        ("dask", {**WORKER, "DEMOSHAPE_DASK_SCHEDULER": scheduler, "DEMOSHAPE_DASK_RUNS_PER_TASK": "5"}),
+    ):
         live = LiveServer(tmp_path / name, env=env).start()
         try:
             final = _wait(live, _submit(live, "/api/runs", body)["id"], timeout=180)

@@ -17,8 +17,10 @@ from tests.support.live import LiveServer
 @pytest.fixture(scope="module")
 def filled(server: LiveServer) -> Iterator[LiveServer]:
     """The module's server with two imported demonstrator games (players ann and bob)."""
-    text = dumps(from_game(play(11, 12, max_ticks=3000), "game-ann", "ann", "human")
-                 + from_game(play(15, 16, max_ticks=3000), "game-bob", "bob", "bot"))
+    text = dumps(
+        from_game(play(11, 12, max_ticks=3000), "game-ann", "ann", "human")
+        + from_game(play(15, 16, max_ticks=3000), "game-bob", "bob", "bot")
+    )
     with server.client() as c:
         r = c.post("/api/demonstrations/import", content=text, headers=server.researcher())
         assert r.status_code == 201, r.text
@@ -80,7 +82,7 @@ def test_export_jsonl_round_trips_and_npz(filled: LiveServer) -> None:
         npz = np.load(io.BytesIO(raw))
         assert list(npz["episode_id"]) == [d.episode_id for d in want]
         off = npz["offsets"]
-        assert np.array_equal(npz["y"][off[1]:off[2]], want[1].arrays["y"])
+        assert np.array_equal(npz["y"][off[1] : off[2]], want[1].arrays["y"])
 
 
 def test_import_with_a_bad_line_stores_nothing(filled: LiveServer) -> None:
@@ -99,8 +101,7 @@ def test_import_with_a_bad_line_stores_nothing(filled: LiveServer) -> None:
         assert c.get("/api/stats").json()["episodes"] == before
         assert c.get("/api/games/game-new").status_code == 404
         clash = good[0].replace("game-new", "game-ann")
-        again = c.post("/api/demonstrations/import", content=clash,
-                       headers=filled.researcher())
+        again = c.post("/api/demonstrations/import", content=clash, headers=filled.researcher())
         assert again.status_code == 409
         _is_error(again.json(), "conflict")
 
@@ -129,19 +130,23 @@ def test_stats(filled: LiveServer) -> None:
         assert set(s["by_source"]) <= {"human", "bot"}
 
 
-@pytest.mark.parametrize(("method", "path", "body", "status", "code"), [
-    ("POST", "/api/sessions", "not json", 422, "invalid_request"),
-    ("POST", "/api/sessions", {"player": ""}, 422, "invalid_request"),
-    ("POST", "/api/sessions", {"player": "   "}, 422, "invalid_request"),
-    ("POST", "/api/sessions", {"player": "x", "source": "robot"}, 422, "invalid_request"),
-    ("POST", "/api/sessions", {"player": "x" * 65}, 422, "invalid_request"),
-    ("GET", "/api/nowhere", None, 404, "not_found"),
-    ("PUT", "/api/stats", None, 405, "method_not_allowed"),
-    ("GET", "/api/demonstrations?success=maybe", None, 422, "invalid_request"),
-    ("GET", "/api/demonstrations?since=yesterday", None, 422, "invalid_request"),
-])
-def test_errors_are_json_with_a_code(server: LiveServer, method: str, path: str, body: object, status: int,
-                                     code: str) -> None:
+@pytest.mark.parametrize(
+    ("method", "path", "body", "status", "code"),
+    [
+        ("POST", "/api/sessions", "not json", 422, "invalid_request"),
+        ("POST", "/api/sessions", {"player": ""}, 422, "invalid_request"),
+        ("POST", "/api/sessions", {"player": "   "}, 422, "invalid_request"),
+        ("POST", "/api/sessions", {"player": "x", "source": "robot"}, 422, "invalid_request"),
+        ("POST", "/api/sessions", {"player": "x" * 65}, 422, "invalid_request"),
+        ("GET", "/api/nowhere", None, 404, "not_found"),
+        ("PUT", "/api/stats", None, 405, "method_not_allowed"),
+        ("GET", "/api/demonstrations?success=maybe", None, 422, "invalid_request"),
+        ("GET", "/api/demonstrations?since=yesterday", None, 422, "invalid_request"),
+    ],
+)
+def test_errors_are_json_with_a_code(
+    server: LiveServer, method: str, path: str, body: object, status: int, code: str
+) -> None:
     with server.client() as c:
         kwargs = {"content": body} if isinstance(body, str) else {"json": body} if body is not None else {}
         r = c.request(method, path, headers={"content-type": "application/json"}, **kwargs)

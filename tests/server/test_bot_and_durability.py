@@ -20,8 +20,13 @@ from tests.support.postgres import Cluster
 def _cli(*args: str, env: dict[str, str] | None = None) -> subprocess.CompletedProcess[str]:
     import os
 
-    return subprocess.run([sys.executable, "-m", "demoshape.cli", *args], capture_output=True, text=True,
-                          env={**os.environ, **(env or {})}, timeout=120)
+    return subprocess.run(
+        [sys.executable, "-m", "demoshape.cli", *args],
+        capture_output=True,
+        text=True,
+        env={**os.environ, **(env or {})},
+        timeout=120,
+    )
 
 
 def _bot_then_verify(live: LiveServer, database: str | None, data_dir: Path) -> None:
@@ -61,16 +66,27 @@ def test_bot_games_on_postgresql(tmp_path: Path, postgres: Cluster) -> None:
 
 
 @pytest.mark.parametrize("backend", ["sqlite", "postgresql"])
-def test_sigkill_during_20_live_games_loses_no_finished_episode(tmp_path: Path, backend: str,
-                                                                 request: pytest.FixtureRequest) -> None:
+def test_sigkill_during_20_live_games_loses_no_finished_episode(
+    tmp_path: Path, backend: str, request: pytest.FixtureRequest
+) -> None:
     database = request.getfixturevalue("postgres").new_database() if backend == "postgresql" else None
     live = LiveServer(tmp_path, database=database, env={"DEMOSHAPE_TICK_RATE": "120"}).start()
     session = live.session("victim", source="bot")
 
     async def play_then_kill() -> object:
         # 20 bots, each starting a new game when one ends: 20 games are live when the server dies
-        bots = asyncio.ensure_future(run_bots(live.url, games=None, seconds=60, concurrency=20,
-                                              session=session, keep_states=True, skill=0.95, ack_timeout=0.5))
+        bots = asyncio.ensure_future(
+            run_bots(
+                live.url,
+                games=None,
+                seconds=60,
+                concurrency=20,
+                session=session,
+                keep_states=True,
+                skill=0.95,
+                ack_timeout=0.5,
+            )
+        )
         await asyncio.sleep(4.0)
         await asyncio.to_thread(live.kill)
         return await bots

@@ -67,7 +67,8 @@ def test_a_game_ticks_stores_episodes_and_replays(server: LiveServer) -> None:
         flaps = [s["t"] - 1 for s in states if s["f"]]
         rebuilt = replay(game["seed"], Physics.from_dict(game["physics"]), flaps, n_ticks=ts[-1])
         assert [(s["y"], s["v"]) for s in states] == [
-            (y, v) for e in rebuilt.episodes for y, v in zip(e.y[1:], e.v[1:], strict=True)]
+            (y, v) for e in rebuilt.episodes for y, v in zip(e.y[1:], e.v[1:], strict=True)
+        ]
         with server.client() as c:
             g = c.get(f"/api/games/{game['game_id']}").json()
             assert g["flap_ticks"] == flaps and g["episodes"] == over["episodes"]
@@ -102,16 +103,18 @@ def test_pause_resume_and_end_stores_the_episode_in_flight_as_incomplete(server:
     run(main())
 
 
-@pytest.mark.parametrize(("raw", "code"), [
-    ("{not json", "bad_json"),
-    ('["flap"]', "bad_message"),
-    ('{"kind":"flap"}', "bad_message"),
-    ('{"type":"teleport","y":150}', "unknown_type"),
-    ('{"type":"flap"}', "no_game"),
-    (b"\xff\xfe", "bad_json"),
-])
-def test_bad_messages_get_an_error_and_the_socket_stays_open(server: LiveServer, raw: str | bytes,
-                                                             code: str) -> None:
+@pytest.mark.parametrize(
+    ("raw", "code"),
+    [
+        ("{not json", "bad_json"),
+        ('["flap"]', "bad_message"),
+        ('{"kind":"flap"}', "bad_message"),
+        ('{"type":"teleport","y":150}', "unknown_type"),
+        ('{"type":"flap"}', "no_game"),
+        (b"\xff\xfe", "bad_json"),
+    ],
+)
+def test_bad_messages_get_an_error_and_the_socket_stays_open(server: LiveServer, raw: str | bytes, code: str) -> None:
     async def action(sock: ClientConnection) -> None:
         assert await _error_code(sock, raw) == code
         await sock.send('{"type":"ping","id":7}')
@@ -162,13 +165,15 @@ def test_flood_closes_with_4429(server: LiveServer) -> None:
     run(_with_witness(server, action))
 
 
-@pytest.mark.parametrize(("query", "close", "code"), [
-    ("", 4401, "missing_token"),
-    ("?token=nonsense", 4401, "invalid_token"),
-    ("OTHER", 4403, "wrong_session"),
-])
-def test_sockets_without_a_valid_token_are_refused(server: LiveServer, query: str, close: int,
-                                                   code: str) -> None:
+@pytest.mark.parametrize(
+    ("query", "close", "code"),
+    [
+        ("", 4401, "missing_token"),
+        ("?token=nonsense", 4401, "invalid_token"),
+        ("OTHER", 4403, "wrong_session"),
+    ],
+)
+def test_sockets_without_a_valid_token_are_refused(server: LiveServer, query: str, close: int, code: str) -> None:
     async def action(_: ClientConnection) -> None:
         if query == "OTHER":
             mine, theirs = server.session("mine"), server.session("theirs")

@@ -28,20 +28,38 @@ def _record_game(sessions: sessionmaker[Session], game_id: str, seed: int, sourc
     """Writes a whole demonstrator game the way the live server does; returns the episode count."""
     game = play(seed, seed + 1, max_ticks=3000)
     with sessions.begin() as db:
-        s = data.create_session(db, session_id=game_id[:32], player_name=f"p{seed}", source=source,
-                                token_hash=f"{seed:064d}", client_address="127.0.0.1")
+        s = data.create_session(
+            db,
+            session_id=game_id[:32],
+            player_name=f"p{seed}",
+            source=source,
+            token_hash=f"{seed:064d}",
+            client_address="127.0.0.1",
+        )
         player_id = s.player_id
     with sessions.begin() as db:
-        data.write_batch(db, [data.NewGame(game_id, game_id[:32], player_id, source, game.seed,
-                                           game.physics.to_dict())], [])
+        data.write_batch(
+            db, [data.NewGame(game_id, game_id[:32], player_id, source, game.seed, game.physics.to_dict())], []
+        )
     flaps: list[int] = []
     for i, e in enumerate(game.episodes):
         last = i == len(game.episodes) - 1
         flaps = [t for t in game.flap_ticks if t < e.t[-1]]
         with sessions.begin() as db:
-            data.write_batch(db, [], [data.FinishedEpisode(game_id, e, flaps, e.t[-1],
-                                                           status="over" if last else None,
-                                                           end_reason="crashed" if last else None)])
+            data.write_batch(
+                db,
+                [],
+                [
+                    data.FinishedEpisode(
+                        game_id,
+                        e,
+                        flaps,
+                        e.t[-1],
+                        status="over" if last else None,
+                        end_reason="crashed" if last else None,
+                    )
+                ],
+            )
     return len(game.episodes)
 
 
@@ -92,8 +110,9 @@ def test_import_and_interrupted_games(sessions: sessionmaker[Session]) -> None:
         assert [d.episode_id for d in back] == [d.episode_id for d in demos]
         assert all(c.ok for c in verify_database(db))
     with sessions.begin() as db:
-        s = data.create_session(db, session_id="s" * 32, player_name="x", source="human", token_hash="h" * 64,
-                                client_address=None)
+        s = data.create_session(
+            db, session_id="s" * 32, player_name="x", source="human", token_hash="h" * 64, client_address=None
+        )
         data.write_batch(db, [data.NewGame("live-1", s.id, s.player_id, "human", 5, Physics().to_dict())], [])
     with sessions.begin() as db:
         assert data.mark_interrupted(db) == 1

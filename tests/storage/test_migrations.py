@@ -18,7 +18,8 @@ def test_upgrade_to_head_matches_the_models(database_url: str) -> None:
         diffs = compare_metadata(ctx, Base.metadata)
     assert diffs == []
     assert {"players", "sessions", "games", "episodes", "jobs", "analyses", "runs"} <= set(
-        inspect(engine).get_table_names())
+        inspect(engine).get_table_names()
+    )
     engine.dispose()
 
 

@@ -16,8 +16,12 @@ from websockets.asyncio.client import ClientConnection, connect
 
 from demoshape.tools.devserver import free_port, start_server, wait_healthy
 
-FAST = {"DEMOSHAPE_TICK_RATE": "300", "DEMOSHAPE_MAX_MESSAGES_PER_SECOND": "1000",
-        "DEMOSHAPE_SESSIONS_PER_MINUTE": "1000", "DEMOSHAPE_EMBEDDED_WORKER": "false"}
+FAST = {
+    "DEMOSHAPE_TICK_RATE": "300",
+    "DEMOSHAPE_MAX_MESSAGES_PER_SECOND": "1000",
+    "DEMOSHAPE_SESSIONS_PER_MINUTE": "1000",
+    "DEMOSHAPE_EMBEDDED_WORKER": "false",
+}
 """Settings that let tests play whole games in seconds (and no job worker: the jobs tests turn it on)."""
 
 
@@ -39,8 +43,9 @@ class LiveServer:
     ``fast`` (the default) applies :data:`FAST`; the browser tests play at the real 30 Hz without it.
     """
 
-    def __init__(self, data_dir: Path, database: str | None = None,
-                 env: dict[str, str] | None = None, fast: bool = True) -> None:
+    def __init__(
+        self, data_dir: Path, database: str | None = None, env: dict[str, str] | None = None, fast: bool = True
+    ) -> None:
         self.data_dir = data_dir
         self.database = database or f"sqlite:///{data_dir / 'demoshape.sqlite3'}"
         self.token = uuid.uuid4().hex

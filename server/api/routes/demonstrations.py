@@ -138,8 +138,7 @@ def export_jsonl(request: Request, f: FilterDep) -> StreamingResponse:
 @router.get(
     "/demonstrations/export.npz",
     response_class=Response,
-    responses={200: {"content": {"application/octet-stream": {}}, "description": "NumPy .npz"},
-               **responses(422)},
+    responses={200: {"content": {"application/octet-stream": {}}, "description": "NumPy .npz"}, **responses(422)},
 )
 def export_npz(db: DbDep, f: FilterDep) -> Response:
     """The matching episodes as one NumPy ``.npz``: concatenated per-tick arrays and per-episode columns."""
@@ -206,17 +205,13 @@ def _import(sessions: Any, body: bytes) -> dict[str, Any]:
     except DemosFormatError as exc:
         raise ApiError(422, "invalid_demonstrations", str(exc), line=exc.line, field=exc.field) from None
     if not demos:
-        raise ApiError(
-            422, "invalid_demonstrations", "the file holds no demonstrations", line=None, field=None
-        )
+        raise ApiError(422, "invalid_demonstrations", "the file holds no demonstrations", line=None, field=None)
     _check_consistent(text, demos)
     db: Session
     with sessions() as db, db.begin():
         taken = data.existing_game_ids(db, {d.game_id for d in demos})
         if taken:
-            raise ApiError(
-                409, "conflict", f"games already stored: {sorted(taken)[:5]}", game_ids=sorted(taken)
-            )
+            raise ApiError(409, "conflict", f"games already stored: {sorted(taken)[:5]}", game_ids=sorted(taken))
         n = data.import_demonstrations(db, demos)
     return {"imported": n, "games": len({d.game_id for d in demos})}
 
@@ -257,8 +252,7 @@ def _check_consistent(text: str, demos: list[Demonstration]) -> None:
             raise ApiError(
                 422,
                 "invalid_demonstrations",
-                f"line {line}, field 'episode_index': episode "
-                f"{d.episode_index} of game {d.game_id!r} appears twice",
+                f"line {line}, field 'episode_index': episode {d.episode_index} of game {d.game_id!r} appears twice",
                 line=line,
                 field="episode_index",
             )

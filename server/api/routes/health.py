@@ -20,9 +20,7 @@ def health(db: DbDep, hub: HubDep, settings: SettingsDep) -> dict[str, Any]:
     try:
         db.execute(text("SELECT 1"))
     except Exception as exc:
-        raise ApiError(
-            503, "database_unavailable", f"the database does not answer: {type(exc).__name__}"
-        ) from None
+        raise ApiError(503, "database_unavailable", f"the database does not answer: {type(exc).__name__}") from None
     return {
         "status": "ok",
         "database": settings.backend(),

@@ -21,8 +21,12 @@ router = APIRouter(tags=["sessions"])
 
 
 class SessionIn(BaseModel):
-    player: str = Field(min_length=1, max_length=64, pattern=r"^[^\x00-\x1f\x7f-\x9f]*$",
-                        description="The name the player typed (no control characters)")
+    player: str = Field(
+        min_length=1,
+        max_length=64,
+        pattern=r"^[^\x00-\x1f\x7f-\x9f]*$",
+        description="The name the player typed (no control characters)",
+    )
     source: Literal["human", "bot"] = Field("human", description="bot for the scripted demonstrator")
 
     @field_validator("player")
@@ -60,9 +64,7 @@ class _RateLimiter:
 
 
 @router.post("/sessions", status_code=201, response_model=SessionOut, responses=responses(400, 422, 429))
-def create_session(
-    body: SessionIn, request: Request, db: DbDep, hub: HubDep, settings: SettingsDep
-) -> SessionOut:
+def create_session(body: SessionIn, request: Request, db: DbDep, hub: HubDep, settings: SettingsDep) -> SessionOut:
     address = request.client.host if request.client else "unknown"
     wait = request.app.state.session_limiter.allow(address, settings.sessions_per_minute)
     if wait is not None:
@@ -88,9 +90,7 @@ def create_session(
             client_address=address,
         )
         player_id = row.player_id
-    hub.remember(
-        SessionInfo(id=session_id, player_id=player_id, player=name, source=body.source, token_hash=h)
-    )
+    hub.remember(SessionInfo(id=session_id, player_id=player_id, player=name, source=body.source, token_hash=h))
     return SessionOut(
         session_id=session_id,
         token=token,
