@@ -15,6 +15,7 @@ from typing import Any
 from sqlalchemy import case, func, select, update
 from sqlalchemy.orm import Session
 
+from demoshape.storage.db import rows_changed
 from demoshape.storage.models import FINISHED_STATUSES, Analysis, Job, Run, utcnow
 
 
@@ -70,12 +71,12 @@ def list_jobs(
 
 def requeue_stale(db: Session, stale_before: datetime) -> int:
     """Running jobs whose worker stopped beating before ``stale_before`` go back to the queue."""
-    result = db.execute(
+    return rows_changed(
+        db,
         update(Job)
         .where(Job.status == "running", (Job.heartbeat_at < stale_before) | (Job.heartbeat_at.is_(None)))
-        .values(status="queued", worker=None)
+        .values(status="queued", worker=None),
     )
-    return int(result.rowcount)  # type: ignore[attr-defined]
 
 
 def claim_next(db: Session, worker: str) -> Job | None:
@@ -84,12 +85,13 @@ def claim_next(db: Session, worker: str) -> Job | None:
     if candidate is None:
         return None
     now = utcnow()
-    result = db.execute(
+    claimed = rows_changed(
+        db,
         update(Job)
         .where(Job.id == candidate, Job.status == "queued")
-        .values(status="running", worker=worker, started_at=now, heartbeat_at=now, attempts=Job.attempts + 1)
+        .values(status="running", worker=worker, started_at=now, heartbeat_at=now, attempts=Job.attempts + 1),
     )
-    if result.rowcount != 1:  # type: ignore[attr-defined]
+    if claimed != 1:
         return None
     job = db.get(Job, candidate)
     if job is not None:
@@ -107,12 +109,13 @@ def heartbeat(db: Session, job_id: str, worker: str, done: int, stage: str | Non
     One conditional UPDATE, so that a beat racing with :func:`finish` can never write over the final row.
     """
     below_total = case((Job.total - 1 < done, Job.total - 1), else_=done)
-    result = db.execute(
+    beat = rows_changed(
+        db,
         update(Job)
         .where(_ours(job_id, worker))
-        .values(done=case((Job.done < below_total, below_total), else_=Job.done), stage=stage, heartbeat_at=utcnow())
+        .values(done=case((Job.done < below_total, below_total), else_=Job.done), stage=stage, heartbeat_at=utcnow()),
     )
-    if result.rowcount != 1:  # type: ignore[attr-defined]
+    if beat != 1:
         return False, False
     return True, bool(db.scalar(select(Job.cancel_requested).where(Job.id == job_id)))
 
@@ -132,21 +135,20 @@ def finish(
     values: dict[str, Any] = {"status": status, "error": error, "result": result, "finished_at": utcnow()}
     if status == "succeeded":
         values["done"] = Job.total
-    return db.execute(update(Job).where(_ours(job_id, worker)).values(**values)).rowcount == 1  # type: ignore[attr-defined]
+    return rows_changed(db, update(Job).where(_ours(job_id, worker)).values(**values)) == 1
 
 
 def release(db: Session, job_id: str, worker: str) -> bool:
     """A worker that stops (shutdown) hands its job back to the queue."""
-    result = db.execute(update(Job).where(_ours(job_id, worker)).values(status="queued", worker=None))
-    return bool(result.rowcount)  # type: ignore[attr-defined]
+    return bool(rows_changed(db, update(Job).where(_ours(job_id, worker)).values(status="queued", worker=None)))
 
 
 def request_cancel(db: Session, job_id: str) -> Job | None:
     """A queued job is cancelled at once; a running one when its worker next looks (within a heartbeat)."""
-    queued = db.execute(
-        update(Job).where(Job.id == job_id, Job.status == "queued").values(status="cancelled", finished_at=utcnow())
+    queued = rows_changed(
+        db, update(Job).where(Job.id == job_id, Job.status == "queued").values(status="cancelled", finished_at=utcnow())
     )
-    if queued.rowcount != 1:  # type: ignore[attr-defined]
+    if queued != 1:
         db.execute(update(Job).where(Job.id == job_id, Job.status == "running").values(cancel_requested=True))
     job = db.get(Job, job_id)
     if job is not None:

@@ -155,6 +155,6 @@ def _analyze(args: argparse.Namespace) -> int:
     (out / "analysis.json").write_text(json.dumps(doc))
     print(
         f"{result.demos} successful demonstrations, radius {args.radius:g}: "
-        f"coefficients {[round(b, 4) for b in doc['coefficients']]}, R^2 {result.model.r2:.4f}"
+        f"coefficients {[round(b, 4) for b in result.model.coefficients.tolist()]}, R^2 {result.model.r2:.4f}"
     )
     return 0

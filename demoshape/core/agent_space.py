@@ -18,6 +18,8 @@ SIGNAL_BIAS = 0.1
 
 @dataclass(frozen=True)
 class AgentSpace:
+    """Where one task's five beacons stand; a state is described to L only by its readings of them."""
+
     beacons: np.ndarray
     """``(5, 2)`` beacon positions in the task's own coordinates; row 4 is the beacon near the goal."""
 
@@ -29,10 +31,13 @@ class AgentSpace:
         """Eq. 10 for every point: ``(n, 2)`` points give ``(n, 5)`` readings."""
         pts = np.asarray(points, dtype=float).reshape(-1, 2)
         sq = ((pts[:, None, :] - self.beacons[None, :, :]) ** 2).sum(axis=2)
-        return 1.0 / (sq + SIGNAL_BIAS)
+        signal: np.ndarray = 1.0 / (sq + SIGNAL_BIAS)
+        return signal
 
     def to_list(self) -> list[list[float]]:
-        return self.beacons.tolist()
+        """The beacons as ``[[x, y], ...]`` for JSON documents and figures."""
+        pairs: list[list[float]] = self.beacons.tolist()
+        return pairs
 
 
 def beacons_around(

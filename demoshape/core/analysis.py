@@ -39,6 +39,7 @@ class Analysis:
     episode_ids: tuple[str, ...] = ()
 
     def to_dict(self) -> dict[str, object]:
+        """The analysis as JSON (what the server stores and a study document embeds)."""
         return {
             "demos": self.demos,
             "radius": self.radius,
@@ -52,6 +53,7 @@ class Analysis:
 
 
 def successful(demos: Sequence[Demonstration]) -> list[Demonstration]:
+    """The episodes that passed their tube: only these are counted."""
     return [d for d in demos if d.success]
 
 

@@ -28,6 +28,8 @@ class View:
 
 @dataclass(frozen=True)
 class Skill:
+    """The scripted player's imprecision: where it aims, and how often its key press goes wrong."""
+
     skill: float = 0.8
     """1 aims at the window's middle; lower values aim anywhere in a band of the window."""
     miss: float = 0.2
@@ -47,6 +49,7 @@ class Demonstrator:
         self._offset = 0.0
 
     def decide(self, view: View) -> bool:
+        """Flap on this tick or not, from the view alone (as a person sees the screen)."""
         if view.tube != self._tube:
             self._tube = view.tube
             spread = (1.0 - self.skill.skill) * self.physics.window / 3
@@ -60,6 +63,7 @@ class Demonstrator:
 
 
 def view_of(game: Game) -> View:
+    """What the screen of ``game`` shows now."""
     return View(y=game.state.y, v=game.state.v, window_middle=game.course.window_middle(game.tube), tube=game.tube)
 
 

@@ -47,12 +47,15 @@ class Demonstration:
 
     @property
     def length(self) -> int:
+        """Ticks recorded (states visited)."""
         return len(self.arrays["t"])
 
     def counting_states(self) -> np.ndarray:
+        """The (dx, dy) states visited, ``(n, 2)``: what the visit counts are made of."""
         return np.column_stack([self.arrays["dx"], self.arrays["dy"]])
 
     def to_json(self) -> dict[str, Any]:
+        """One JSON Lines record (docs/formats.md); integer fields stay integers."""
         out: dict[str, Any] = {
             "episode_id": self.episode_id,
             "game_id": self.game_id,
@@ -76,6 +79,7 @@ def from_game(game: Game, game_id: str, player: str, source: str) -> list[Demons
 
 
 def from_episode(e: Episode, seed: int, physics: Physics, game_id: str, player: str, source: str) -> Demonstration:
+    """One episode of a game with its provenance; its id is ``game_id:index``."""
     arrays = {
         name: np.asarray(values, dtype=np.int64 if name in _INT_FIELDS else float)
         for name, values in e.arrays().items()
@@ -95,10 +99,12 @@ def from_episode(e: Episode, seed: int, physics: Physics, game_id: str, player: 
 
 
 def dumps(demos: Iterable[Demonstration]) -> str:
+    """JSON Lines text, one compact record per line."""
     return "".join(json.dumps(d.to_json(), separators=(",", ":")) + "\n" for d in demos)
 
 
 def write(path: str, demos: Iterable[Demonstration]) -> None:
+    """Save :func:`dumps` to ``path`` (UTF-8)."""
     with open(path, "w", encoding="utf-8") as f:
         f.write(dumps(demos))
 
@@ -177,6 +183,7 @@ def parse_line(raw: str, line: int) -> Demonstration:
 
 
 def iter_lines(text: str) -> Iterator[tuple[int, str]]:
+    """The non-blank lines with their 1-based numbers, so errors can name the line."""
     for number, raw in enumerate(text.splitlines(), start=1):
         if raw.strip():
             yield number, raw
@@ -188,5 +195,6 @@ def loads(text: str) -> list[Demonstration]:
 
 
 def read(path: str) -> list[Demonstration]:
+    """Load a JSON Lines file written by :func:`write` (or exported by the server)."""
     with open(path, encoding="utf-8") as f:
         return loads(f.read())

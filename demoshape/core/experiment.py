@@ -23,6 +23,8 @@ Progress = Callable[[int, int], None]
 
 @dataclass(frozen=True)
 class LearningSettings:
+    """The Q-learning parameters shared by every condition of a study."""
+
     runs: int = 40
     """Independent runs per condition."""
     episodes: int = 100
@@ -41,6 +43,7 @@ class LearningSettings:
     """Episodes per kernel call: progress granularity only."""
 
     def to_dict(self) -> dict[str, float | int]:
+        """Plain numbers for the results document."""
         return asdict(self)
 
 
@@ -57,6 +60,8 @@ class Condition:
 
 @dataclass
 class ConditionResult:
+    """Every run of one condition, merged: what the figures and the results document read."""
+
     condition: Condition
     returns: np.ndarray
     """``(runs, episodes)`` undiscounted returns (the task's rewards, never shaped ones)."""
@@ -88,6 +93,8 @@ class RunBlock:
 
 @dataclass
 class BlockResult:
+    """What one :class:`RunBlock` gives back; :func:`merge` puts the blocks of a condition together."""
+
     first: int
     returns: np.ndarray
     steps: np.ndarray
@@ -157,7 +164,7 @@ def merge(condition: Condition, settings: LearningSettings, parts: list[BlockRes
         np.vstack([b.returns for b in parts]),
         steps,
         np.concatenate([b.greedy for b in parts]),
-        sum(b.q_sum for b in parts) / settings.runs,
+        sum((b.q_sum for b in parts), np.zeros_like(parts[0].q_sum)) / settings.runs,
         sum(b.wall_s for b in parts),
         int((steps >= settings.max_steps).sum()),
     )

@@ -31,6 +31,7 @@ Game end
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -67,10 +68,12 @@ class Physics:
     """Ticks per second when a person plays; the physics itself counts ticks, not seconds."""
 
     def to_dict(self) -> dict[str, float]:
+        """Every constant by name, stored with a game."""
         return asdict(self)
 
     @classmethod
-    def from_dict(cls, data: dict[str, float]) -> Physics:
+    def from_dict(cls, data: dict[str, Any]) -> Physics:
+        """The inverse of :meth:`to_dict`; an unknown name is an error, a missing one takes today's default."""
         known = set(cls.__dataclass_fields__)
         unknown = set(data) - known
         if unknown:
@@ -97,12 +100,14 @@ class Course:
         self._middles: list[float] = []
 
     def window_middle(self, k: int) -> float:
+        """Middle height of tube ``k``'s window (0-based), drawing the windows up to it if needed."""
         while len(self._middles) <= k:
             p = self._physics
             self._middles.append(float(self._rng.uniform(p.window_middle_min, p.window_middle_max)))
         return self._middles[k]
 
     def right_edge(self, k: int) -> int:
+        """The x of tube ``k``'s right edge, where episode ``k`` ends."""
         return self._physics.first_tube + k * self._physics.tube_spacing
 
 
@@ -113,6 +118,7 @@ def step(state: BirdState, flap: bool, physics: Physics) -> BirdState:
 
 
 def start_state(physics: Physics) -> BirdState:
+    """The bird at tick 0: at ``start_y``, not moving."""
     return BirdState(t=0, x=0.0, y=physics.start_y, v=0.0)
 
 
@@ -149,13 +155,16 @@ class Episode:
 
     @property
     def length(self) -> int:
+        """Ticks recorded in the episode."""
         return len(self.t)
 
     @property
     def start_tick(self) -> int:
+        """Game tick of the episode's first state."""
         return self.t[0]
 
     def arrays(self) -> dict[str, list[float] | list[int]]:
+        """The per-tick arrays by field name, in :data:`TRAJECTORY_FIELDS` order."""
         return {name: getattr(self, name) for name in TRAJECTORY_FIELDS}
 
     def counting_states(self) -> np.ndarray:
@@ -197,6 +206,7 @@ class Game:
         return self._current
 
     def counting_state(self, state: BirdState | None = None) -> tuple[float, float]:
+        """(dx, dy) of ``state`` (default: now) relative to the current tube's right edge and window middle."""
         s = state or self.state
         return (self.course.right_edge(self.tube) - s.x, s.y - self.course.window_middle(self.tube))
 

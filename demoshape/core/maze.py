@@ -34,6 +34,8 @@ class LayoutError(ValueError):
 
 @dataclass(frozen=True)
 class Maze:
+    """A grid maze (rows of cell characters) with its start, goal and beacons: the target task."""
+
     name: str
     grid: tuple[str, ...]
     start: tuple[int, int]
@@ -43,23 +45,29 @@ class Maze:
 
     @property
     def rows(self) -> int:
+        """Number of rows of cells."""
         return len(self.grid)
 
     @property
     def cols(self) -> int:
+        """Number of columns of cells."""
         return len(self.grid[0])
 
     @property
     def n_states(self) -> int:
+        """One state per cell, walls included (they are never entered)."""
         return self.rows * self.cols
 
     def index(self, cell: tuple[int, int]) -> int:
+        """State number of a (row, col) cell, row-major."""
         return cell[0] * self.cols + cell[1]
 
     def cell(self, index: int) -> tuple[int, int]:
+        """The (row, col) cell of a state number; inverse of :meth:`index`."""
         return divmod(index, self.cols)
 
     def kind(self, cell: tuple[int, int]) -> str:
+        """The cell's character; a beacon cell is free ground."""
         ch = self.grid[cell[0]][cell[1]]
         return FREE if ch in BEACON_CHARS else ch
 
@@ -119,6 +127,7 @@ class Maze:
         return dist
 
     def to_text(self) -> str:
+        """The layout as text, as :func:`parse` reads it."""
         return "\n".join(self.grid) + "\n"
 
 

@@ -37,7 +37,7 @@ def _uniform(state: np.uint64) -> float:
 
 
 @njit(inline="always")
-def _below(state: np.uint64, n: int) -> int:
+def _below(state: np.uint64, n: int) -> np.int64:
     """An integer in ``[0, n)`` from the high bits (n is at most 4 here)."""
     return np.int64((((state * _MUL) >> np.uint64(32)) * np.uint64(n)) >> np.uint64(32))
 
@@ -59,8 +59,23 @@ def seed_states(seed: int, runs: int) -> np.ndarray:
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def _episodes(
-    q, rng, run, nxt, rew, goal, potential, shaped, start, alpha, gamma, epsilon, n_episodes, max_steps, returns, steps
-):  # pragma: no cover - compiled
+    q: np.ndarray,
+    rng: np.ndarray,
+    run: int,
+    nxt: np.ndarray,
+    rew: np.ndarray,
+    goal: int,
+    potential: np.ndarray,
+    shaped: bool,
+    start: int,
+    alpha: float,
+    gamma: float,
+    epsilon: float,
+    n_episodes: int,
+    max_steps: int,
+    returns: np.ndarray,
+    steps: np.ndarray,
+) -> None:  # pragma: no cover - compiled
     state = rng[run]
     for e in range(n_episodes):
         s = start
@@ -70,6 +85,7 @@ def _episodes(
             state = _next(state)
             draw = state * _MUL
             u = float(draw >> np.uint64(11)) * _UNIT
+            a: int | np.int64  # a draw or a table index: numba makes both int64
             if u < epsilon:
                 a = np.int64(u / epsilon * 4.0)
             else:
@@ -118,8 +134,22 @@ def _episodes(
 
 @njit(cache=True, parallel=True)
 def _episodes_parallel(
-    q, rng, nxt, rew, goal, potential, shaped, start, alpha, gamma, epsilon, n_episodes, max_steps, returns, steps
-):  # pragma: no cover - compiled
+    q: np.ndarray,
+    rng: np.ndarray,
+    nxt: np.ndarray,
+    rew: np.ndarray,
+    goal: int,
+    potential: np.ndarray,
+    shaped: bool,
+    start: int,
+    alpha: float,
+    gamma: float,
+    epsilon: float,
+    n_episodes: int,
+    max_steps: int,
+    returns: np.ndarray,
+    steps: np.ndarray,
+) -> None:  # pragma: no cover - compiled
     for run in prange(q.shape[0]):
         _episodes(
             q[run],
@@ -199,7 +229,9 @@ def learn(
 
 
 @njit(cache=True)
-def greedy_return(q, nxt, rew, terminal, start):  # pragma: no cover - compiled
+def greedy_return(
+    q: np.ndarray, nxt: np.ndarray, rew: np.ndarray, terminal: np.ndarray, start: int
+) -> float:  # pragma: no cover - compiled
     """Return of following argmax Q (first best action) from the start; NaN if it never reaches the goal.
 
     A deterministic policy that has not reached the goal after visiting as many states as there are has
@@ -215,13 +247,13 @@ def greedy_return(q, nxt, rew, terminal, start):  # pragma: no cover - compiled
         total += rew[s, a]
         s = nxt[s, a]
         if terminal[s]:
-            return total
+            return float(total)
     return np.nan
 
 
 def set_threads(n: int | None) -> None:
     """Use ``n`` threads for the parallel kernel (all cores when None)."""
-    numba.set_num_threads(n or numba.config.NUMBA_NUM_THREADS)
+    numba.set_num_threads(n or numba.config.NUMBA_NUM_THREADS)  # type: ignore[attr-defined]  # set at import via globals()
 
 
 _M64 = (1 << 64) - 1

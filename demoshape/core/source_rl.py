@@ -31,27 +31,27 @@ def counting_domain(physics: Physics) -> Domain:
 
 @njit(cache=True)
 def _learn(
-    q,
-    visits,
-    rng,
-    n_ticks,
-    g,
-    flap_v,
-    height,
-    radius,
-    spacing,
-    first,
-    width,
-    window,
-    mid_lo,
-    mid_hi,
-    start_y,
-    v_min,
-    alpha,
-    gamma,
-    epsilon,
-    half,
-):  # pragma: no cover - compiled
+    q: np.ndarray,
+    visits: np.ndarray,
+    rng: np.ndarray,
+    n_ticks: int,
+    g: float,
+    flap_v: float,
+    height: float,
+    radius: float,
+    spacing: int,
+    first: int,
+    width: int,
+    window: float,
+    mid_lo: float,
+    mid_hi: float,
+    start_y: float,
+    v_min: float,
+    alpha: float,
+    gamma: float,
+    epsilon: float,
+    half: int,
+) -> None:  # pragma: no cover - compiled
     n_v = q.shape[2]
     state = rng[0]
     y = start_y
@@ -66,6 +66,7 @@ def _learn(
         k = min(max(int(np.rint((v - v_min) / V_STEP)), 0), n_v - 1)
         visits[i, j, k] += 1
         state = _next(state)
+        a: int | np.int64  # a draw or a comparison: numba makes both int64
         if _uniform(state) < epsilon or q[i, j, k, 0] == q[i, j, k, 1]:
             state = _next(state)
             a = _below(state, 2)

@@ -18,6 +18,8 @@ ALPHA = 0.05
 
 @dataclass(frozen=True)
 class Curve:
+    """Per-episode summary of a condition's runs: mean, sample spread, and the 95 % interval of the mean."""
+
     mean: np.ndarray
     std: np.ndarray
     ci_low: np.ndarray
@@ -38,7 +40,8 @@ def moving_mean(values: np.ndarray, window: int = SETTLE_WINDOW) -> np.ndarray:
     c = np.cumsum(np.insert(np.asarray(values, dtype=float), 0, 0.0))
     idx = np.arange(1, len(values) + 1)
     lo = np.maximum(idx - window, 0)
-    return (c[idx] - c[lo]) / (idx - lo)
+    mean: np.ndarray = (c[idx] - c[lo]) / (idx - lo)
+    return mean
 
 
 def settle_episode(mean: np.ndarray, window: int = SETTLE_WINDOW, tolerance: float = SETTLE_TOLERANCE) -> int:

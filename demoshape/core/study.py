@@ -47,13 +47,19 @@ def local_executor(todo: list[RunBlock], progress: Progress) -> list[BlockResult
     base = 0
     total = sum(b.count * b.settings.episodes for b in todo)
     for b in todo:
-        out.append(run_block(b, lambda done, _all, base=base: progress(base + done, total)))
+
+        def report(done: int, _all: int, base: int = base) -> None:
+            progress(base + done, total)
+
+        out.append(run_block(b, report))
         base += b.count * b.settings.episodes
     return out
 
 
 @dataclass(frozen=True)
 class StudyConfig:
+    """Everything that decides a study's numbers; stored in its results document so it can be rerun."""
+
     maze: str = "fig3"
     """A shipped layout name or a layout file (or, with ``layout``, just the maze's name)."""
     layout: str = ""
@@ -88,9 +94,11 @@ class StudyConfig:
 
     @property
     def sweep_demos(self) -> int:
+        """Demonstrations used by the radius sweep (Fig. 7): ``fig7_demos``, or the most asked for."""
         return self.fig7_demos or max(self.demos)
 
     def to_dict(self) -> dict[str, Any]:
+        """JSON-ready, with ``fig7_demos`` resolved so the document says what ran."""
         out = asdict(self)
         out["fig7_demos"] = self.sweep_demos
         return out
@@ -134,6 +142,8 @@ def bot_demonstrations(
 
 @dataclass
 class StudyResult:
+    """A study's inputs and every condition's merged runs, before they become a document."""
+
     config: StudyConfig
     maze: Maze
     demos: list[Demonstration]
@@ -143,6 +153,7 @@ class StudyResult:
     wall_s: float
 
     def condition(self, name: str) -> ConditionResult:
+        """The result of the condition called ``name``."""
         return next(c for c in self.conditions if c.condition.name == name)
 
 
@@ -176,9 +187,12 @@ def run_study(
     runs_per_block: int | None = None,
     on_condition: Callable[[StudyResult], None] | None = None,
 ) -> StudyResult:
-    """The whole study. ``executor`` computes the blocks of runs (``runs_per_block``, default all runs of a
-    condition in one block); a progress callback that raises stops the study between episode blocks;
-    ``on_condition`` sees the partial result after each condition (for live views)."""
+    """The whole study.
+
+    ``executor`` computes the blocks of runs (``runs_per_block``, default all runs of a condition in one block);
+    a progress callback that raises stops the study between episode blocks; ``on_condition`` sees the partial
+    result after each condition (for live views).
+    """
     began = time.perf_counter()
     maze = maze_mod.parse(config.layout, name=config.maze) if config.layout else maze_mod.load(config.maze)
     analyses_wanted, wanted = plan(config)
@@ -223,6 +237,7 @@ def _finite_or_none(values: np.ndarray) -> list[float | None]:
 
 
 def condition_document(c: ConditionResult, baseline: ConditionResult | None) -> dict[str, Any]:
+    """One condition's curves, totals and policy as JSON; with a baseline, where it beats it (per episode)."""
     curve = statistics.curve(c.returns)
     totals = c.returns.sum(axis=1)
     total_curve = statistics.curve(totals[:, None])
@@ -304,4 +319,5 @@ def results_document(result: StudyResult) -> dict[str, Any]:
 
 
 def with_learning(config: StudyConfig, **changes: Any) -> StudyConfig:
+    """A copy of ``config`` with some :class:`LearningSettings` changed."""
     return replace(config, learning=replace(config.learning, **changes))

@@ -32,6 +32,8 @@ NEEDS_MODEL = ("init", "shaping", "rl-value", "flat")
 
 @dataclass(frozen=True)
 class ValueScale:
+    """How V, L's prediction on the maze, is stretched and shifted before it becomes Q's start or phi."""
+
     scale: float = 1.0
     """Height of V's range over the open cells, in the maze's reward units. One step's reward is enough to
     order untried actions consistently; a range of 100 or more makes V optimistic and the summed return

@@ -13,15 +13,20 @@ import numpy as np
 
 @dataclass(frozen=True)
 class LinearValueModel:
+    """L fitted to one analysis: linear in the five beacon readings, so it reads any task's states."""
+
     coefficients: np.ndarray
     """``[b0, b1, ..., b5]``: the constant, then one weight per beacon."""
     r2: float
     """Fraction of the targets' variance the fit explains (1 - SSres / SStot; 0 when the targets are constant)."""
 
     def predict(self, readings: np.ndarray) -> np.ndarray:
-        return self.coefficients[0] + np.asarray(readings, dtype=float) @ self.coefficients[1:]
+        """L at each row of ``(n, 5)`` readings."""
+        predicted: np.ndarray = self.coefficients[0] + np.asarray(readings, dtype=float) @ self.coefficients[1:]
+        return predicted
 
     def to_dict(self) -> dict[str, object]:
+        """Coefficients and fit quality as JSON."""
         return {"coefficients": self.coefficients.tolist(), "r2": self.r2}
 
 

@@ -32,6 +32,7 @@ class Domain:
 
     @property
     def shape(self) -> tuple[int, int]:
+        """``(x states, y states)``: the shape of a count array over the domain."""
         return (self.x_max - self.x_min + 1, self.y_max - self.y_min + 1)
 
     def states(self) -> np.ndarray:
@@ -42,6 +43,7 @@ class Domain:
         return np.column_stack([xs.ravel(), ys.ravel()]).astype(float)
 
     def to_dict(self) -> dict[str, int]:
+        """The four bounds by name."""
         return {"x_min": self.x_min, "x_max": self.x_max, "y_min": self.y_min, "y_max": self.y_max}
 
 

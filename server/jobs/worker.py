@@ -149,52 +149,57 @@ class JobRunner:
     def _compute(self, job_id: str, kind: str, params: dict[str, Any], flags: _Flags) -> None:
         tick = self._tick(flags)
         if kind == "analysis":
+            self._analysis(job_id, params, tick)
+        elif kind == "run":
+            self._run(job_id, params, tick)
+        else:
+            raise ValueError(f"unknown job kind {kind!r}")
+
+    def _analysis(self, job_id: str, params: dict[str, Any], tick: work.Tick) -> None:
+        with self.maker() as db:
+            demos = data.demonstrations_by_ids(db, params["episode_ids"])
+        result = work.compute_analysis(params, demos, tick)
+        with self.maker.begin() as db:
+            row = jobs.analysis_of_job(db, job_id)
+            if row is not None:
+                row.result = result
+            summary = {
+                "analysis_id": row.id if row else None,
+                "r2": {r: a["r2"] for r, a in result["radii"].items()},
+            }
+            jobs.finish(db, job_id, self.name, "succeeded", result=summary)
+
+    def _run(self, job_id: str, params: dict[str, Any], tick: work.Tick) -> None:
+        config = StudyConfig.from_dict(params["config"])
+        demos = None
+        if params.get("episode_ids") is not None:
             with self.maker() as db:
                 demos = data.demonstrations_by_ids(db, params["episode_ids"])
-            result = work.compute_analysis(params, demos, tick)
-            with self.maker.begin() as db:
-                row = jobs.analysis_of_job(db, job_id)
-                if row is not None:
-                    row.result = result
-                summary = {
-                    "analysis_id": row.id if row else None,
-                    "r2": {r: a["r2"] for r, a in result["radii"].items()},
-                }
-                jobs.finish(db, job_id, self.name, "succeeded", result=summary)
-            return
-        if kind == "run":
-            config = StudyConfig.from_dict(params["config"])
-            demos = None
-            if params.get("episode_ids") is not None:
-                with self.maker() as db:
-                    demos = data.demonstrations_by_ids(db, params["episode_ids"])
 
-            def on_partial(doc: dict[str, Any]) -> None:
-                with self.maker.begin() as db:
-                    row = jobs.run_of_job(db, job_id)
-                    if row is not None:
-                        row.result = doc
-
-            result = work.compute_run(
-                config,
-                demos,
-                tick,
-                on_partial,
-                self.executor(),
-                self.settings.dask_runs_per_task if self.settings.dask_scheduler else None,
-            )
+        def on_partial(doc: dict[str, Any]) -> None:
             with self.maker.begin() as db:
                 row = jobs.run_of_job(db, job_id)
                 if row is not None:
-                    row.result = result
-                summary = {
-                    "run_id": row.id if row else None,
-                    "wall_s": result["timing"]["wall_s"],
-                    "agent_steps": result["timing"]["agent_steps"],
-                }
-                jobs.finish(db, job_id, self.name, "succeeded", result=summary)
-            return
-        raise ValueError(f"unknown job kind {kind!r}")
+                    row.result = doc
+
+        result = work.compute_run(
+            config,
+            demos,
+            tick,
+            on_partial,
+            self.executor(),
+            self.settings.dask_runs_per_task if self.settings.dask_scheduler else None,
+        )
+        with self.maker.begin() as db:
+            row = jobs.run_of_job(db, job_id)
+            if row is not None:
+                row.result = result
+            summary = {
+                "run_id": row.id if row else None,
+                "wall_s": result["timing"]["wall_s"],
+                "agent_steps": result["timing"]["agent_steps"],
+            }
+            jobs.finish(db, job_id, self.name, "succeeded", result=summary)
 
     def executor(self) -> Executor:
         if self._executor is None:
