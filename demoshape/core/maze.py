@@ -14,6 +14,7 @@ from __future__ import annotations
 from collections import deque
 from dataclasses import dataclass
 from importlib import resources
+from typing import Literal, get_args
 
 import numpy as np
 
@@ -25,7 +26,9 @@ STEP_REWARD = -1.0
 CLIFF_REWARD = -100.0
 ACTIONS = ((-1, 0), (1, 0), (0, -1), (0, 1))
 ACTION_ARROWS = ("↑", "↓", "←", "→")
-SHIPPED = ("fig3", "three-bands", "rooms", "cliff-walk")
+ShippedMaze = Literal["fig3", "three-bands", "rooms", "cliff-walk"]
+"""The name of a layout shipped in :mod:`demoshape.core.layouts`, as a type."""
+SHIPPED: tuple[ShippedMaze, ...] = get_args(ShippedMaze)
 
 
 class LayoutError(ValueError):

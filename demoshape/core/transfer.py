@@ -20,13 +20,16 @@ Conditions (each gives an initial Q and an optional shaping potential):
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal, get_args
 
 import numpy as np
 
 from demoshape.core.maze import Maze
 from demoshape.core.value_model import LinearValueModel
 
-KINDS = ("none", "init", "shaping", "rl-value", "reward-only", "flat")
+Kind = Literal["none", "init", "shaping", "rl-value", "reward-only", "flat"]
+"""A learning condition's kind, as a type (an API model can validate against it)."""
+KINDS: tuple[Kind, ...] = get_args(Kind)
 NEEDS_MODEL = ("init", "shaping", "rl-value", "flat")
 
 
