@@ -148,13 +148,12 @@ def test_no_generic_top_level_imports_in_tests_and_scripts() -> None:
     bad = []
     for path in [*ROOT.joinpath("tests").rglob("*.py"), *ROOT.joinpath("scripts").glob("*.py")]:
         for node in ast.walk(ast.parse(path.read_text())):
-            names = (
-                [a.name for a in node.names]
-                if isinstance(node, ast.Import)
-                else [node.module or ""]
-                if isinstance(node, ast.ImportFrom) and not node.level
-                else []
-            )
+            if isinstance(node, ast.Import):
+                names = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom) and not node.level:
+                names = [node.module or ""]
+            else:
+                continue
             bad += [
                 f"{path.relative_to(ROOT)}:{node.lineno} imports {n!r}"
                 for n in names

@@ -34,7 +34,7 @@ def open_page(page: Page, server: LiveServer) -> None:
     page.goto(f"{server.url}/")
     wait_phase(page, "name")
     page.wait_for_function(f"{HOOK} !== undefined")
-    page.demoshape_errors = errors  # type: ignore[attr-defined]
+    page.demoshape_errors = errors  # type: ignore[attr-defined]  # the test reads them back from its Page
 
 
 def enter_name(page: Page, name: str) -> None:

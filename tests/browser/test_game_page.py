@@ -7,7 +7,7 @@ import time
 from pathlib import Path
 
 import pytest
-from playwright.sync_api import Page, expect
+from playwright.sync_api import Browser, Dialog, Page, ViewportSize, expect
 
 from tests.browser.conftest import ARTIFACTS, PAUSE_TIMEOUT
 from tests.browser.driver import (
@@ -115,7 +115,7 @@ def test_play_record_replay_and_restart(page: Page, live_server: LiveServer, scr
     page.wait_for_function(f"window.demoshape.counts.recorded === {items['total']}")
     assert hook(page, "counts")["succeeded"] == sum(i["success"] for i in items["items"])
     verify_all(live_server)
-    assert page.demoshape_errors == []  # type: ignore[attr-defined]
+    assert page.demoshape_errors == []  # type: ignore[attr-defined]  # set by open_page
 
 
 def test_reconnects_after_the_server_drops_the_socket(page: Page, live_server: LiveServer, screenshots: Path) -> None:
@@ -205,7 +205,12 @@ def test_hidden_tab_pauses_and_a_long_absence_ends_the_game(
 def test_a_name_with_html_is_shown_as_text(page: Page, live_server: LiveServer) -> None:
     dialogs: list[str] = []
     requests: list[str] = []
-    page.on("dialog", lambda d: (dialogs.append(d.message), d.dismiss()))
+
+    def on_dialog(d: Dialog) -> None:
+        dialogs.append(d.message)
+        d.dismiss()
+
+    page.on("dialog", on_dialog)
     page.on("request", lambda r: requests.append(r.url))
     open_page(page, live_server)
     name = "<img src=x onerror=alert(1)>"
@@ -237,8 +242,8 @@ def test_server_errors_are_shown_in_words(page: Page, live_server: LiveServer) -
 
 @pytest.mark.parametrize("viewport", [{"width": 390, "height": 780}])
 def test_phone_tap_flaps_and_the_canvas_is_crisp(
-    browser, live_server: LiveServer, screenshots: Path, viewport: dict[str, int]
-) -> None:  # type: ignore[no-untyped-def]
+    browser: Browser, live_server: LiveServer, screenshots: Path, viewport: ViewportSize
+) -> None:
     context = browser.new_context(viewport=viewport, device_scale_factor=3, has_touch=True, is_mobile=True)
     try:
         page = context.new_page()

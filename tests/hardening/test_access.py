@@ -8,7 +8,7 @@ import inspect
 import os
 import subprocess
 import sys
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -41,7 +41,9 @@ def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[LiveServer]:
     live.stop()
 
 
-def _call(c: httpx.Client, method: str, path: str, headers: dict[str, str]) -> httpx.Response:
+def _call(
+    c: httpx.Client, method: str, path: str, headers: Mapping[str, str] | Mapping[bytes, bytes]
+) -> httpx.Response:
     path = path.replace("{episode_id}", "game-x:0").replace("{game_id}", "game-x")
     body = b'{"not": "demonstrations"}\n' if method == "POST" else None
     return c.request(method, path, headers=headers, content=body)
@@ -73,7 +75,7 @@ def test_every_researcher_operation_refuses_missing_wrong_and_player_tokens(serv
     with server.client() as c:
         for method, path in RESEARCHER_OPS:
             for headers in wrong:
-                r = _call(c, method, path, {k: v.encode() for k, v in headers.items()})  # type: ignore[misc]
+                r = _call(c, method, path, {k.encode(): v.encode() for k, v in headers.items()})
                 assert r.status_code in (401, 403), (method, path, headers, r.status_code)
                 assert r.json()["error"]["code"] in ("missing_token", "invalid_token")
             ok = _call(c, method, path, server.researcher())
@@ -177,7 +179,7 @@ def test_tokens_are_compared_in_constant_time(monkeypatch: pytest.MonkeyPatch) -
         app=SimpleNamespace(state=SimpleNamespace(researcher_token="the-real-token")),
     )
     with pytest.raises(Exception, match="researcher token"):
-        deps.require_researcher(request)  # type: ignore[arg-type]
+        deps.require_researcher(request)  # type: ignore[arg-type]  # a stand-in with only what it reads
     assert calls == [(b"guess", b"the-real-token")]
     from demoshape.server import play
 

@@ -59,7 +59,9 @@ def _consistent(database: str) -> dict[str, int]:
                     assert len(data.unpack(name, getattr(e, name))) == e.length, (e.game_id, e.index, name)
             checks = verify_database(db)
             assert [c for c in checks if not c.ok] == []
-            statuses = dict(db.execute(text("SELECT status, count(*) FROM games GROUP BY status")).all())
+            statuses: dict[str, int] = dict(
+                db.execute(text("SELECT status, count(*) FROM games GROUP BY status")).all()
+            )
     finally:
         engine.dispose()
     assert "playing" not in statuses, statuses

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import json
 
+import httpx
 import pytest
 
 from demoshape.core.demonstrator import play
@@ -30,7 +31,7 @@ QUERY = ["player", "success", "source", "since", "until", "min_length", "game_id
 LISTS = ["/api/demonstrations", "/api/demonstrations/export.jsonl", "/api/demonstrations/export.npz"]
 
 
-def _ok(r, what: str) -> None:  # type: ignore[no-untyped-def]
+def _ok(r: httpx.Response, what: str) -> None:
     assert r.status_code < 500, f"{what}: {r.status_code} {r.text[:300]}"
     if r.status_code >= 400:
         assert set(r.json()) == {"error"}, what

@@ -5,6 +5,7 @@ from __future__ import annotations
 import io
 import json
 from collections.abc import Iterator
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -154,7 +155,7 @@ def test_errors_are_json_with_a_code(
         _is_error(r.json(), code)
 
 
-def test_sessions_per_address_are_limited(tmp_path) -> None:  # type: ignore[no-untyped-def]
+def test_sessions_per_address_are_limited(tmp_path: Path) -> None:
     live = LiveServer(tmp_path, env={"DEMOSHAPE_SESSIONS_PER_MINUTE": "3"}).start()
     try:
         with live.client() as c:
@@ -167,7 +168,7 @@ def test_sessions_per_address_are_limited(tmp_path) -> None:  # type: ignore[no-
         live.stop()
 
 
-def test_generated_researcher_token_is_stored_and_printed_once(tmp_path) -> None:  # type: ignore[no-untyped-def]
+def test_generated_researcher_token_is_stored_and_printed_once(tmp_path: Path) -> None:
     live = LiveServer(tmp_path, env={"DEMOSHAPE_RESEARCHER_TOKEN": ""})
     live.env.pop("DEMOSHAPE_RESEARCHER_TOKEN")
     for _ in range(2):

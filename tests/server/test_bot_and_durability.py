@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from demoshape.core.demos_format import loads
-from demoshape.tools.bot import run_bots
+from demoshape.tools.bot import BotSummary, run_bots
 from demoshape.tools.server_bench import run_server_bench
 from tests.support.live import LiveServer
 from tests.support.postgres import Cluster
@@ -73,7 +73,7 @@ def test_sigkill_during_20_live_games_loses_no_finished_episode(
     live = LiveServer(tmp_path, database=database, env={"DEMOSHAPE_TICK_RATE": "120"}).start()
     session = live.session("victim", source="bot")
 
-    async def play_then_kill() -> object:
+    async def play_then_kill() -> BotSummary:
         # 20 bots, each starting a new game when one ends: 20 games are live when the server dies
         bots = asyncio.ensure_future(
             run_bots(
@@ -92,7 +92,7 @@ def test_sigkill_during_20_live_games_loses_no_finished_episode(
         return await bots
 
     summary = asyncio.run(play_then_kill())
-    games = summary.games  # type: ignore[attr-defined]
+    games = summary.games
     live_at_kill = [g for g in games if g.reason is None]
     assert len(live_at_kill) == 20
     acked = [(g, eid) for g in games for eid in g.stored]

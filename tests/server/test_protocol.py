@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import asyncio
 import json
-from collections.abc import Awaitable, Callable
+from collections.abc import Awaitable, Callable, Coroutine
+from typing import Any, TypeVar
 
 import pytest
 from websockets.asyncio.client import ClientConnection, connect
@@ -13,9 +14,11 @@ from websockets.exceptions import ConnectionClosed
 from demoshape.core.flappy import Physics, replay
 from tests.support.live import LiveServer, open_game, recv_json, recv_type
 
+T = TypeVar("T")
 
-def run(coro: Awaitable[object]) -> object:
-    return asyncio.run(coro)  # type: ignore[arg-type]
+
+def run(coro: Coroutine[Any, Any, T]) -> T:
+    return asyncio.run(coro)
 
 
 async def _with_witness(server: LiveServer, action: Callable[[ClientConnection], Awaitable[None]]) -> None:
@@ -132,7 +135,7 @@ def test_start_twice_is_refused(server: LiveServer) -> None:
     run(_with_witness(server, action))
 
 
-async def _closed_with(sock: ClientConnection) -> tuple[int | None, list[dict[str, object]]]:
+async def _closed_with(sock: ClientConnection) -> tuple[int | None, list[dict[str, Any]]]:
     seen = []
     try:
         while True:

@@ -4,6 +4,12 @@ from __future__ import annotations
 
 from demoshape.storage import jobs
 from demoshape.storage.db import make_engine, make_sessionmaker, upgrade
+from demoshape.storage.models import Job
+
+
+def _some(job: Job | None) -> Job:
+    assert job is not None
+    return job
 
 
 def test_claim_beat_finish_and_the_races_between_them(database_url: str) -> None:
@@ -21,7 +27,7 @@ def test_claim_beat_finish_and_the_races_between_them(database_url: str) -> None
         assert jobs.heartbeat(db, job_id, "a", 40, "x") == (True, False)
         assert jobs.heartbeat(db, job_id, "a", 500, "x") == (True, False)
     with maker() as db:
-        assert jobs.get_job(db, job_id).done == 99  # never down, never the total before success
+        assert _some(jobs.get_job(db, job_id)).done == 99  # never down, never the total before success
     with maker.begin() as db:
         jobs.request_cancel(db, job_id)
         assert jobs.heartbeat(db, job_id, "a", 70, "x") == (True, True)
@@ -29,7 +35,7 @@ def test_claim_beat_finish_and_the_races_between_them(database_url: str) -> None
         assert jobs.finish(db, job_id, "a", "succeeded")
         assert jobs.heartbeat(db, job_id, "a", 10, "late") == (False, False)
     with maker() as db:
-        job = jobs.get_job(db, job_id)
+        job = _some(jobs.get_job(db, job_id))
         assert (job.status, job.done, job.total) == ("succeeded", 100, 100)
     engine.dispose()
 
@@ -42,10 +48,10 @@ def test_cancel_a_queued_job_and_requeue_a_stale_one(database_url: str) -> None:
         first = jobs.create_job(db, kind="run", params={}, total=10).id
         second = jobs.create_job(db, kind="run", params={}, total=10).id
     with maker.begin() as db:
-        assert jobs.request_cancel(db, second).status == "cancelled"
-        assert jobs.claim_next(db, "w").id == first
+        assert _some(jobs.request_cancel(db, second)).status == "cancelled"
+        assert _some(jobs.claim_next(db, "w")).id == first
     with maker.begin() as db:
         assert jobs.requeue_stale(db, jobs.stale_cutoff(-1)) == 1  # its heartbeat is older than "now + 1 s"
-        assert jobs.get_job(db, first).status == "queued"
-        assert jobs.claim_next(db, "v").attempts == 2
+        assert _some(jobs.get_job(db, first)).status == "queued"
+        assert _some(jobs.claim_next(db, "v")).attempts == 2
     engine.dispose()
