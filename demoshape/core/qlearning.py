@@ -253,7 +253,7 @@ def greedy_return(
 
 def set_threads(n: int | None) -> None:
     """Use ``n`` threads for the parallel kernel (all cores when None)."""
-    numba.set_num_threads(n or numba.config.NUMBA_NUM_THREADS)  # type: ignore[attr-defined]  # set at import via globals()
+    numba.set_num_threads(n or numba.config.NUMBA_NUM_THREADS)  # type: ignore[attr-defined]  # numba.config sets it through globals()
 
 
 _M64 = (1 << 64) - 1
