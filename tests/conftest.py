@@ -30,7 +30,22 @@ def database_url(request: pytest.FixtureRequest, tmp_path) -> str:  # type: igno
     return request.getfixturevalue("postgres").new_database()
 
 
-def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
-    """Browser tests last: pytest-playwright's sync API keeps an event loop running in the main thread for the
-    rest of the session, and the protocol tests that follow would find ``asyncio.run`` refused."""
+E2E = ("tests/server/", "tests/jobs/", "tests/hardening/", "tests/browser/", "tests/dashboard/", "tests/install/")
+"""Folders whose tests start real processes (``demoshape serve``, Dask, Chromium, pip): every test in them is
+``e2e``. The fast loop, ``scripts/test -m "not e2e"``, runs the rest: the domain, storage, the layers and the app
+in this process (``tests/api``)."""
+E2E_FILES = ("tests/core/test_long_run.py",)
+"""Slow tests outside those folders (the long learning runs: about a minute)."""
+
+
+@pytest.hookimpl(tryfirst=True)  # before ``-m`` deselects: the marks must be on the items by then
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """Marks the e2e tests by where they live, then puts the browser tests last: pytest-playwright's sync API
+    keeps an event loop running in the main thread for the rest of the session, and the protocol tests that follow
+    would find ``asyncio.run`` refused."""
+    root = config.rootpath
+    for item in items:
+        where = item.path.relative_to(root).as_posix()
+        if where.startswith(E2E) or where in E2E_FILES:
+            item.add_marker(pytest.mark.e2e)
     items.sort(key=lambda item: "playwright" in getattr(item, "fixturenames", ()))
