@@ -8,17 +8,20 @@ ENV PYTHONDONTWRITEBYTECODE=1 \
     DEMOSHAPE_DATA_DIR=/data \
     NUMBA_CACHE_DIR=/tmp/numba
 
-WORKDIR /app
+WORKDIR /src
 COPY pyproject.toml README.md ./
 COPY demoshape ./demoshape
 COPY server ./server
 COPY storage ./storage
 COPY web ./web
-# Editable: the app finds web/ and the Alembic migrations next to its sources (server/app.py, storage/db.py).
-RUN pip install -e . \
+# A normal install: web/ and the Alembic migrations are package data, so site-packages holds all the server needs
+# (tests/hardening/test_deploy.py serves and migrates from such an install). The sources go; nothing shadows it.
+RUN pip install . \
+ && cd / && rm -rf /src \
  && useradd --system --uid 10001 --home-dir /data --shell /usr/sbin/nologin demoshape \
  && mkdir -p /data && chown demoshape /data
 
+WORKDIR /data
 USER demoshape
 VOLUME ["/data"]
 EXPOSE 8000

@@ -30,7 +30,7 @@ def database_url(request: pytest.FixtureRequest, tmp_path) -> str:  # type: igno
     return request.getfixturevalue("postgres").new_database()
 
 
-E2E = ("tests/server/", "tests/jobs/", "tests/hardening/", "tests/browser/", "tests/dashboard/", "tests/install/")
+E2E = ("tests/server/", "tests/jobs/", "tests/hardening/", "tests/browser/", "tests/dashboard/")
 """Folders whose tests start real processes (``demoshape serve``, Dask, Chromium, pip): every test in them is
 ``e2e``. The fast loop, ``scripts/test -m "not e2e"``, runs the rest: the domain, storage, the layers and the app
 in this process (``tests/api``)."""
