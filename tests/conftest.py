@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Iterator
+from pathlib import Path
 
 import pytest
 
@@ -36,6 +37,22 @@ E2E = ("tests/server/", "tests/jobs/", "tests/hardening/", "tests/browser/", "te
 in this process (``tests/api``)."""
 E2E_FILES = ("tests/core/test_long_run.py",)
 """Slow tests outside those folders (the long learning runs: about a minute)."""
+
+
+FAST_LOOP = "not e2e"
+
+
+def pytest_ignore_collect(collection_path: Path, config: pytest.Config) -> bool | None:
+    """With exactly ``-m "not e2e"`` the e2e folders are not even imported: their modules and fixtures pull in
+    schemathesis, Hypothesis strategies, Playwright and the live-server helpers, about a third of the fast loop's
+    time. Any other ``-m`` collects them and deselects by mark as usual."""
+    if " ".join(config.option.markexpr.split()) != FAST_LOOP:
+        return None
+    try:
+        where = collection_path.relative_to(config.rootpath).as_posix() + "/"
+    except ValueError:
+        return None
+    return True if where.startswith(E2E) else None
 
 
 @pytest.hookimpl(tryfirst=True)  # before ``-m`` deselects: the marks must be on the items by then
