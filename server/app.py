@@ -121,7 +121,7 @@ class _WebMount(Mount):
 
     def matches(self, scope: Scope) -> tuple[Match, Scope]:
         path = scope.get("path", "")
-        if path == "/api" or path.startswith("/api/") or path.endswith(".py") or "/__pycache__" in path:
+        if path == "/api" or path.startswith("/api/") or ".py" in path or "/__pycache__" in path:
             return Match.NONE, {}  # web/__init__.py only makes web/ package data; it is not a page
         return super().matches(scope)
 

@@ -11,6 +11,7 @@ from fastapi.responses import JSONResponse
 from pydantic import BaseModel, ConfigDict
 from sqlalchemy.exc import DBAPIError, OperationalError
 from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.routing import Match, Mount
 
 log = logging.getLogger("demoshape.errors")
 
@@ -70,16 +71,16 @@ def error_body(code: str, message: str, **extra: Any) -> dict[str, Any]:
     return {"error": {"code": code, "message": message, **extra}}
 
 
+_METHODS = ("DELETE", "GET", "HEAD", "OPTIONS", "PATCH", "POST", "PUT")
+
+
 def _allowed_methods(request: Request) -> list[str]:
-    """Every method some route allows on this path (Starlette's own 405 names only the first such route)."""
-    allowed: set[str] = set()
-    path = request.url.path
-    for route in request.app.router.routes:
-        regex = getattr(route, "path_regex", None)
-        methods = getattr(route, "methods", None)
-        if regex is not None and methods and regex.match(path):
-            allowed |= set(methods)
-    return sorted(allowed)
+    """Every method some route allows on this path (Starlette's own 405 names only the first such route).
+
+    Asks each route whether it fully matches the request with another method, so routes nested in included
+    routers answer too; mounts (the static pages) match any method and are left out."""
+    routes = [r for r in request.app.router.routes if not isinstance(r, Mount)]
+    return [m for m in _METHODS if any(r.matches({**request.scope, "method": m})[0] == Match.FULL for r in routes)]
 
 
 def install(app: FastAPI) -> None:

@@ -128,11 +128,6 @@ def test_errors_are_json_with_a_code(client: TestClient, method: str, path: str,
     assert r.headers["x-content-type-options"] == "nosniff"
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="server/errors.py::_allowed_methods walks app.router.routes, which FastAPI 0.168 nests in _IncludedRouter: "
-    "the Allow header comes back empty (the fuzz suite checks the same promise)",
-)
 def test_a_405_names_the_allowed_methods(client: TestClient) -> None:
     r = client.put("/api/stats")
     assert r.status_code == 405 and r.headers["allow"] == "GET"
@@ -184,11 +179,6 @@ def test_the_game_page_and_the_dashboards_are_served(client: TestClient) -> None
     assert r.status_code != 200
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="server/app.py::_WebMount refuses /__init__.py, but the router's redirect_slashes sends it to "
-    "/__init__.py/, which the mount serves (the package's Python file, as text/x-python)",
-)
 def test_package_files_are_not_pages(client: TestClient) -> None:
     r = client.get("/__init__.py")
     assert r.status_code == 404 and r.json() == error("not_found", "Not Found")
