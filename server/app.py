@@ -22,8 +22,8 @@ from demoshape.server import dashboard, errors, logsafe
 from demoshape.server.api.deps import StrictQuery
 from demoshape.server.api.routes import demonstrations, health, jobs, sessions
 from demoshape.server.embedded_worker import EmbeddedWorker
-from demoshape.server.play import Hub
-from demoshape.server.play import router as play_router
+from demoshape.server.play.hub import Hub
+from demoshape.server.play.socket import router as play_router
 from demoshape.server.settings import Settings
 from demoshape.storage import data
 from demoshape.storage.db import make_engine, make_sessionmaker, upgrade

@@ -11,7 +11,7 @@ from fastapi.security import HTTPBearer
 from sqlalchemy.orm import Session
 
 from demoshape.server.errors import ApiError
-from demoshape.server.play import Hub
+from demoshape.server.play.hub import Hub
 from demoshape.server.settings import Settings
 
 

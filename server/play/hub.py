@@ -1,10 +1,10 @@
-"""The play protocol (``docs/protocol.md``): one ticker drives every live game; sockets carry key presses.
+"""The hub: every live game and socket of the server, the one ticker that drives them all, and the sessions.
 
-Each socket has a task that reads the client's messages (``start``, ``flap``, ``pause``, ``resume``, ``end``,
-``ping``) and flips flags on its game. One asyncio task, :meth:`Hub.run`, ticks every live game at the tick
-rate, applies at most one flap per game per tick, and sends each game's new state as one pre-formatted text
-frame. Finished episodes go to the :class:`~server.writer.Writer` thread; once committed, the player gets a
-``stored`` message. Nothing here waits for the database.
+One asyncio task, :meth:`Hub.run`, ticks every live game at the tick rate, applies at most one flap per game per
+tick, and sends each game's new state as one pre-formatted text frame (:func:`demoshape.protocol.state_frame`).
+Finished episodes go to the :class:`~demoshape.server.writer.Writer` thread; once committed, the player gets a
+``stored`` message. Nothing here waits for the database. The sockets themselves are :mod:`.socket`'s; what their
+messages do is :mod:`.messages`'.
 """
 
 from __future__ import annotations
@@ -21,13 +21,11 @@ import uuid
 from collections import deque
 from dataclasses import dataclass
 from typing import Any
-from urllib.parse import urlsplit
 
-import orjson
-from fastapi import APIRouter, WebSocket
+from fastapi import WebSocket
 from sqlalchemy.orm import Session, sessionmaker
-from starlette.websockets import WebSocketState
 
+from demoshape import protocol
 from demoshape.core.analysis import source_agent_space
 from demoshape.core.flappy import Episode, Game, Physics
 from demoshape.server.settings import Settings
@@ -39,20 +37,9 @@ log = logging.getLogger("demoshape.play")
 TUBES_AHEAD = 3
 """Tube windows a client knows ahead of the bird (the next one and two more), enough to draw the screen."""
 
-CLOSE_GOING_AWAY = 1001
-CLOSE_MESSAGE_TOO_BIG = 1009
-CLOSE_TRY_AGAIN = 1013
-CLOSE_UNAUTHORIZED = 4401
-CLOSE_FORBIDDEN = 4403
-CLOSE_FLOOD = 4429
-
 
 def hash_token(token: str) -> str:
     return hashlib.sha256(token.encode()).hexdigest()
-
-
-def _j(obj: Any) -> str:
-    return orjson.dumps(obj).decode()
 
 
 @dataclass(frozen=True)
@@ -139,11 +126,11 @@ class Hub:
 
     async def stop(self) -> None:
         for lg in list(self.games.values()):
-            self._end_game(lg, "server_stopped")
+            self.end_game(lg, "server_stopped")
         self._flush_acks_nowait()
         for conn in list(self.connections):
             with contextlib.suppress(Exception):
-                await conn.ws.close(CLOSE_GOING_AWAY)
+                await conn.ws.close(protocol.CLOSE_GOING_AWAY)
         if self._task is not None:
             self._task.cancel()
             with contextlib.suppress(asyncio.CancelledError):
@@ -210,6 +197,7 @@ class Hub:
     async def _tick_all(self) -> None:
         out: list[tuple[Connection, str]] = []
         max_ticks = self.settings.max_game_ticks
+        state_frame = protocol.state_frame
         for lg in list(self.games.values()):
             if lg.paused:
                 continue
@@ -218,29 +206,22 @@ class Hub:
             g = lg.game
             res = g.tick(flap)
             s = res.state
-            extra = ""
+            ep = tube = None
             if res.finished is not None:
                 e = res.finished
-                extra = f',"ep":[{e.index},{"true" if e.success else "false"}]'
+                ep = (e.index, e.success)
                 if res.game_over:
                     self._store(lg, e, status="over", reason="crashed")
                 else:
                     self._store(lg, e)
                     k = g.tube + TUBES_AHEAD - 1
-                    extra += f',"tube":[{k},{g.course.right_edge(k)},{g.course.window_middle(k)!r}]'
+                    tube = (k, g.course.right_edge(k), g.course.window_middle(k))
+            m = g.course.window_middle(g.tube)
+            out.append((lg.conn, state_frame(s.t, s.x, s.y, s.v, g.tube, m, flap, ep, tube, res.game_over)))
             if res.game_over:
-                extra += ',"over":"crashed"'
-            out.append(
-                (
-                    lg.conn,
-                    f'{{"type":"state","t":{s.t},"x":{s.x!r},"y":{s.y!r},"v":{s.v!r},'
-                    f'"k":{g.tube},"m":{g.course.window_middle(g.tube)!r},"f":{int(flap)}{extra}}}',
-                )
-            )
-            if res.game_over:
-                out.append((lg.conn, self._over(lg, "crashed")))
+                out.append((lg.conn, self.over(lg, "crashed")))
             elif s.t >= max_ticks:
-                out.append((lg.conn, self._end_game(lg, "tick_limit")))
+                out.append((lg.conn, self.end_game(lg, "tick_limit")))
         for conn, text in out:
             await conn.send(text)
 
@@ -265,14 +246,14 @@ class Hub:
                 continue
             told.add((id(conn), game_id))
             await conn.send(
-                _error(
-                    "storage_unavailable",
+                protocol.error_frame(
+                    protocol.STORAGE_UNAVAILABLE,
                     f"the database is unavailable: game {game_id} could not be stored past its last "
                     "stored episode and has ended; start a new game in a moment",
                 )
             )
             if lg is not None:
-                await conn.send(self._over(lg, "storage_error"))
+                await conn.send(self.over(lg, "storage_error"))
 
     def _flush_acks_nowait(self) -> None:
         self._acks.clear()
@@ -281,7 +262,7 @@ class Hub:
         now = time.monotonic()
         for lg in list(self.games.values()):
             if lg.paused and now - lg.paused_at > self.settings.pause_timeout:
-                text = self._end_game(lg, "pause_timeout")
+                text = self.end_game(lg, "pause_timeout")
                 asyncio.get_running_loop().create_task(lg.conn.send(text))
 
     # --- games -----------------------------------------------------------------------------------
@@ -308,16 +289,9 @@ class Hub:
     def game_message(self, lg: LiveGame) -> str:
         g = lg.game
         tubes = [[k, g.course.right_edge(k), g.course.window_middle(k)] for k in range(TUBES_AHEAD)]
-        return _j(
-            {
-                "type": "game",
-                "game_id": lg.game_id,
-                "seed": g.seed,
-                "physics": g.physics.to_dict(),
-                "tick_rate": self.settings.tick_rate,
-                "tubes": tubes,
-                "state": {"t": g.state.t, "x": g.state.x, "y": g.state.y, "v": g.state.v},
-            }
+        st = g.state
+        return protocol.game_frame(
+            lg.game_id, g.seed, g.physics.to_dict(), self.settings.tick_rate, tubes, st.t, st.x, st.y, st.v
         )
 
     def _store(self, lg: LiveGame, e: Episode, status: str | None = None, reason: str | None = None) -> None:
@@ -330,16 +304,8 @@ class Hub:
         game_id = lg.game_id
         flaps = list(lg.game.flap_ticks)
         n_ticks = lg.game.state.t
-        ack = _j(
-            {
-                "type": "stored",
-                "game_id": game_id,
-                "episode_id": data.episode_id(game_id, e.index),
-                "index": e.index,
-                "success": e.success,
-                "complete": e.complete,
-                "length": e.length,
-            }
+        ack = protocol.stored_frame(
+            game_id, data.episode_id(game_id, e.index), e.index, e.success, e.complete, e.length
         )
 
         record = data.FinishedEpisode(
@@ -347,183 +313,16 @@ class Hub:
         )
         self.writer.submit(record, ack=(lg.conn, ack))
 
-    def _over(self, lg: LiveGame, reason: str) -> str:
+    def over(self, lg: LiveGame, reason: str) -> str:
+        """Drops a game that is over; its ``over`` frame."""
         self.games.pop(lg.game_id, None)
         if lg.conn.game is lg:
             lg.conn.game = None
-        g = lg.game
-        return _j(
-            {
-                "type": "over",
-                "game_id": lg.game_id,
-                "reason": reason,
-                "ticks": g.state.t,
-                "episodes": lg.episodes,
-                "successes": lg.successes,
-            }
-        )
+        return protocol.over_frame(lg.game_id, reason, lg.game.state.t, lg.episodes, lg.successes)
 
-    def _end_game(self, lg: LiveGame, reason: str) -> str:
+    def end_game(self, lg: LiveGame, reason: str) -> str:
         """Ends a game from outside: the episode in flight is stored as incomplete and unsuccessful."""
         e = lg.game.abandon()
         if e is not None:
             self._store(lg, e, status="ended", reason=reason)
-        return self._over(lg, reason)
-
-    # --- one socket ------------------------------------------------------------------------------
-
-    async def serve_socket(self, ws: WebSocket) -> None:
-        await ws.accept()
-        origin = ws.headers.get("origin")
-        if origin is not None and not origin_allowed(origin, ws.headers.get("host"), self.allowed_origins):
-            await _refuse(
-                ws,
-                CLOSE_FORBIDDEN,
-                "forbidden_origin",
-                "pages from this origin may not play here (DEMOSHAPE_ALLOWED_ORIGINS)",
-            )
-            return
-        token = ws.query_params.get("token")
-        wanted = ws.query_params.get("session")
-        if not token:
-            await _refuse(ws, CLOSE_UNAUTHORIZED, "missing_token", "connect with ?session=<id>&token=<token>")
-            return
-        try:
-            info = await self.session_for(token)
-        except Exception as exc:  # the database is gone and the session is not cached
-            log.warning("session lookup failed: %s", type(exc).__name__)
-            await _refuse(ws, CLOSE_TRY_AGAIN, "storage_unavailable", "the database is unavailable; try again shortly")
-            return
-        if info is None:
-            await _refuse(ws, CLOSE_UNAUTHORIZED, "invalid_token", "the token belongs to no session")
-            return
-        if wanted is not None and wanted != info.id:
-            await _refuse(ws, CLOSE_FORBIDDEN, "wrong_session", f"the token belongs to another session than {wanted!r}")
-            return
-        rate = self.settings.max_messages_per_second
-        conn = Connection(ws, info, rate)
-        self.connections.add(conn)
-        limits = {"max_message_bytes": self.settings.max_message_bytes, "max_messages_per_second": rate}
-        await conn.send(
-            _j(
-                {
-                    "type": "hello",
-                    "session_id": info.id,
-                    "player": info.player,
-                    "tick_rate": self.settings.tick_rate,
-                    "physics": self.physics.to_dict(),
-                    "beacons": self.beacons,
-                    "limits": limits,
-                }
-            )
-        )
-        try:
-            await self._read_loop(conn, rate)
-        finally:
-            conn.closed = True
-            self.connections.discard(conn)
-            if conn.game is not None:
-                self._end_game(conn.game, "disconnected")
-
-    async def _read_loop(self, conn: Connection, rate: float) -> None:
-        ws = conn.ws
-        max_bytes = self.settings.max_message_bytes
-        while True:
-            msg = await ws.receive()
-            if msg["type"] == "websocket.disconnect":
-                return
-            raw = msg.get("text")
-            if raw is None:
-                raw = msg.get("bytes") or b""
-            if len(raw) > max_bytes:
-                await _refuse(
-                    ws,
-                    CLOSE_MESSAGE_TOO_BIG,
-                    "message_too_big",
-                    f"messages are at most {max_bytes} bytes, got {len(raw)}",
-                )
-                return
-            now = time.monotonic()
-            conn.allowance = min(rate, conn.allowance + (now - conn.last) * rate)
-            conn.last = now
-            if conn.allowance < 1.0:
-                await _refuse(ws, CLOSE_FLOOD, "flood", f"more than {rate:g} messages per second")
-                return
-            conn.allowance -= 1.0
-            reply = self._handle(conn, raw)
-            if reply is not None:
-                await conn.send(reply)
-
-    def _handle(self, conn: Connection, raw: str | bytes) -> str | None:
-        try:
-            msg = orjson.loads(raw)
-        except orjson.JSONDecodeError as exc:
-            return _error("bad_json", f"not valid JSON: {exc}")
-        if not isinstance(msg, dict) or not isinstance(msg.get("type"), str):
-            return _error("bad_message", 'expected an object with a string "type"')
-        kind = msg["type"]
-        lg = conn.game
-        if kind == "flap":
-            if lg is None:
-                return _error("no_game", "send start first")
-            if lg.paused:
-                return _error("paused", "the game is paused; send resume first")
-            lg.want_flap = True
-            return None
-        if kind == "start":
-            if lg is not None:
-                return _error("game_in_progress", "end the game in progress first")
-            return self.game_message(self.new_game(conn))
-        if kind == "ping":
-            ident = msg.get("id")
-            return _j(
-                {
-                    "type": "pong",
-                    "id": ident if isinstance(ident, int | str) else None,
-                    "t": None if lg is None else lg.game.state.t,
-                }
-            )
-        if kind in ("pause", "resume", "end"):
-            if lg is None:
-                return _error("no_game", f"{kind} needs a game in progress")
-            if kind == "end":
-                return self._end_game(lg, "ended")
-            lg.paused = kind == "pause"
-            lg.paused_at = time.monotonic()
-            lg.want_flap = False
-            return _j({"type": "paused" if lg.paused else "resumed", "game_id": lg.game_id, "t": lg.game.state.t})
-        return _error(
-            "unknown_type",
-            f"unknown message type {kind[:40]!r}; expected one of start, flap, pause, resume, end, ping",
-        )
-
-
-def origin_allowed(origin: str, host: str | None, allowed: list[str] | None) -> bool:
-    """Whether a page from ``origin`` may open a play socket: one of ``allowed`` (``*``: any), or, when no list
-    is configured, the same host and port as the request's ``Host``."""
-    origin = origin.strip().rstrip("/").lower()
-    if allowed is not None:
-        return "*" in allowed or origin in allowed
-    if host is None:
-        return False
-    return urlsplit(origin).netloc == host.strip().lower()
-
-
-def _error(code: str, message: str) -> str:
-    return _j({"type": "error", "error": {"code": code, "message": message}})
-
-
-async def _refuse(ws: WebSocket, close_code: int, code: str, message: str) -> None:
-    with contextlib.suppress(Exception):
-        if ws.application_state == WebSocketState.CONNECTED:
-            await ws.send_text(_error(code, message))
-            await ws.close(close_code, reason=code)
-
-
-router = APIRouter()
-
-
-@router.websocket("/api/play")
-async def play_socket(ws: WebSocket) -> None:
-    hub: Hub = ws.app.state.hub
-    await hub.serve_socket(ws)
+        return self.over(lg, reason)
