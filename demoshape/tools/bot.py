@@ -2,7 +2,8 @@
 
 It builds its :class:`~demoshape.core.demonstrator.View` only from what the server sends (the state and the next
 tube's window), decides one bit per received state and sends ``flap`` when it wants one. Many bots run in one
-asyncio process, each on its own socket; all share one session (source ``bot``).
+asyncio process, each on its own socket; all share one session (source ``bot``). It talks through
+:mod:`demoshape.tools.play_client`, like the load bots and the tests.
 """
 
 from __future__ import annotations
@@ -15,14 +16,11 @@ import sys
 import time
 from dataclasses import dataclass, field
 from typing import Any
-from urllib.parse import urlsplit, urlunsplit
 
-import httpx
-import orjson
-from websockets.asyncio.client import connect
-
+from demoshape import protocol
 from demoshape.core.demonstrator import Demonstrator, Skill, View
 from demoshape.core.flappy import Physics
+from demoshape.tools.play_client import connect, create_session, play_url, recv
 
 
 @dataclass
@@ -73,19 +71,6 @@ class BotSummary:
         return {"games": games, "latencies": self.latencies, "errors": self.errors}
 
 
-def ws_url(server: str) -> str:
-    parts = urlsplit(server)
-    scheme = {"http": "ws", "https": "wss"}.get(parts.scheme, parts.scheme)
-    return urlunsplit((scheme, parts.netloc, "/api/play", "", ""))
-
-
-async def create_session(server: str, player: str, source: str = "bot") -> dict[str, Any]:
-    async with httpx.AsyncClient(base_url=server, timeout=30) as client:
-        r = await client.post("/api/sessions", json={"player": player, "source": source})
-        r.raise_for_status()
-        return r.json()
-
-
 class _Plan:
     """Hands out game numbers until ``games`` are taken or the deadline passes."""
 
@@ -118,10 +103,9 @@ async def _one_bot(
 ) -> None:
     if delay:
         await asyncio.sleep(delay)
-    loads = orjson.loads
-    flap_msg = '{"type":"flap"}'
-    async with connect(url, compression=None, max_size=2**20, ping_interval=None, open_timeout=60) as ws:
-        hello = loads(await ws.recv())
+    flap_msg = protocol.FLAP
+    async with await connect(url) as ws:
+        hello = await recv(ws)
         if hello.get("type") != "hello":
             summary.errors.append(f"expected hello, got {hello}")
             return
@@ -129,14 +113,14 @@ async def _one_bot(
         pending_acks: set[str] = set()
         logs: dict[str, GameLog] = {}
         while (number := plan.take()) is not None:
-            await ws.send('{"type":"start"}')
-            msg = loads(await ws.recv())
+            await ws.send(protocol.START)
+            msg = await recv(ws)
             while msg.get("type") in ("stored", "error", "pong"):  # acks, or a late flap of the last game
                 if msg["type"] == "stored":
                     _ack(msg, logs, pending_acks)
-                elif msg["error"]["code"] != "no_game":
+                elif msg["error"]["code"] != protocol.NO_GAME:
                     summary.errors.append(f"{msg['error']['code']}: {msg['error']['message']}")
-                msg = loads(await ws.recv())
+                msg = await recv(ws)
             if msg.get("type") != "game":
                 summary.errors.append(f"expected game, got {msg}")
                 return
@@ -154,7 +138,7 @@ async def _one_bot(
             while True:
                 raw = await ws.recv()
                 now = time.perf_counter()
-                msg = loads(raw)
+                msg = protocol.parse(raw)
                 kind = msg["type"]
                 if kind == "state":
                     if log.ticks == 0:
@@ -169,7 +153,7 @@ async def _one_bot(
                         sent_at = 0.0
                     ep = msg.get("ep")
                     if ep is not None:
-                        eid = f"{log.game_id}:{ep[0]}"
+                        eid = protocol.episode_id(log.game_id, ep[0])
                         log.finished.append(eid)
                         pending_acks.add(eid)
                     if "over" in msg:
@@ -177,7 +161,7 @@ async def _one_bot(
                     if (max_ticks is not None and msg["t"] >= max_ticks) or (
                         plan.deadline is not None and time.monotonic() >= plan.deadline
                     ):
-                        await ws.send('{"type":"end"}')
+                        await ws.send(protocol.END)
                         continue
                     if player.decide(View(y=msg["y"], v=msg["v"], window_middle=msg["m"], tube=msg["k"])):
                         if not sent_at:
@@ -186,22 +170,21 @@ async def _one_bot(
                 elif kind == "over":
                     log.reason = msg["reason"]
                     if msg["reason"] != "crashed":  # the episode in flight was cut and stored as incomplete
-                        eid = f"{log.game_id}:{msg['episodes'] - 1}"
+                        eid = protocol.episode_id(log.game_id, msg["episodes"] - 1)
                         if eid not in log.finished:
                             log.finished.append(eid)
                             pending_acks.add(eid)
                     break
                 elif kind == "stored":
                     _ack(msg, logs, pending_acks)
-                elif kind == "error" and msg["error"]["code"] != "no_game":
+                elif kind == "error" and msg["error"]["code"] != protocol.NO_GAME:
                     summary.errors.append(f"{msg['error']['code']}: {msg['error']['message']}")
         end = time.monotonic() + ack_timeout
         while pending_acks and time.monotonic() < end:
             try:
-                raw = await asyncio.wait_for(ws.recv(), timeout=max(0.01, end - time.monotonic()))
+                msg = await recv(ws, timeout=max(0.01, end - time.monotonic()))
             except TimeoutError:
                 break
-            msg = loads(raw)
             if msg.get("type") == "stored":
                 _ack(msg, logs, pending_acks)
 
@@ -231,7 +214,7 @@ async def run_bots(
     """``concurrency`` bots sharing one session play ``games`` games in all (or for ``seconds``); their
     connections are spread over ``ramp_seconds``."""
     session = session or await create_session(server, player)
-    url = f"{ws_url(server)}?session={session['session_id']}&token={session['token']}"
+    url = play_url(server, session)
     deadline = None if seconds is None else time.monotonic() + seconds
     plan = _Plan(games, deadline)
     summary = BotSummary()

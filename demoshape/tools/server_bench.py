@@ -27,7 +27,7 @@ import numpy as np
 from demoshape.tools.devserver import free_port, start_server
 
 WORKER_BOTS = 1000
-"""Bots per worker process before a second worker is used (a bot of :mod:`demoshape.tools.soak` costs a few
+"""Bots per worker process before a second worker is used (a bot of :mod:`demoshape.tools.loadbots` costs a few
 microseconds per state, so one process carries them all on two cores)."""
 RAMP_SECONDS = 2.0
 """The bots' connections are spread over this long."""
@@ -36,7 +36,7 @@ WARMUP_SECONDS = 3.0
 
 
 def _worker(args: argparse.Namespace) -> int:
-    from demoshape.tools.soak import run_load
+    from demoshape.tools.loadbots import run_load
 
     with contextlib.suppress(ImportError):
         import uvloop

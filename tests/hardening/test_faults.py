@@ -26,7 +26,7 @@ from demoshape.core.flappy import TRAJECTORY_FIELDS
 from demoshape.storage import data
 from demoshape.storage.db import make_engine, make_sessionmaker
 from demoshape.storage.models import EpisodeRecord
-from demoshape.tools.soak import Tally, run_load
+from demoshape.tools.loadbots import Tally, run_load
 from demoshape.tools.verify import verify_database
 from demoshape.tools.wsclient import open_socket
 from tests.support.live import LiveServer

@@ -19,11 +19,12 @@ from pathlib import Path
 from typing import Any
 
 import httpx
-import orjson
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from demoshape import protocol
+from demoshape.tools.play_client import open_raw
 from demoshape.tools.wsclient import OP_BINARY, OP_CLOSE, OP_CONT, OP_PING, OP_TEXT, RawSocket, frame, open_socket
 from tests.support.live import LiveServer
 
@@ -72,7 +73,7 @@ class Witness:
         self.sock: RawSocket | None = None
 
     def on_text(self, raw: bytes) -> None:
-        msg = orjson.loads(raw)
+        msg = protocol.parse(raw)
         if self.sock is None:  # the hello, before open_socket returned
             return
         if msg["type"] == "state":
@@ -82,9 +83,9 @@ class Witness:
             self.last_state = now
             self.states += 1
             if msg["y"] < msg["m"] - 4 and msg["v"] < 0:
-                self.sock.send_text('{"type":"flap"}')
+                self.sock.send_text(protocol.FLAP)
         elif msg["type"] == "over":
-            self.sock.send_text('{"type":"start"}')
+            self.sock.send_text(protocol.START)
 
     def reset_gap(self) -> None:
         self.last_state = time.monotonic()
@@ -99,8 +100,8 @@ def arena(tmp_path_factory: pytest.TempPathFactory) -> Iterator[tuple[LiveServer
     ).start()
     loop = Loop()
     witness = Witness()
-    witness.sock = loop.run(open_socket(live.play_url(live.session("witness")), witness.on_text))
-    witness.sock.send_text('{"type":"start"}')
+    witness.sock = loop.run(open_raw(live.play_url(live.session("witness")), witness.on_text))
+    witness.sock.send_text(protocol.START)
     url = live.play_url(live.session("fuzzer"))
     try:
         yield live, url, loop, witness
@@ -147,10 +148,7 @@ async def _talk(
         assert any(marker.encode() in m for m in got), "no pong for the marker: the socket hung"
     sock.send_raw(frame(b'{"type":"end"}'))
     sock.close()
-    replies = []
-    for m in got:
-        replies.append(orjson.loads(m))
-    return replies, code
+    return [protocol.parse(m) for m in got], code
 
 
 def _check(replies: list[dict[str, Any]], code: int | None, closed_ok: bool, echo: bool = False) -> None:

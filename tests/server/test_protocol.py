@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import asyncio
-import json
 from collections.abc import Awaitable, Callable
 
 import pytest
@@ -11,6 +10,7 @@ from websockets.asyncio.client import ClientConnection, connect
 from websockets.exceptions import ConnectionClosed
 
 from demoshape.core.flappy import Physics, replay
+from demoshape.tools.play_client import recv
 from tests.support.live import LiveServer, open_game, recv_json, recv_type
 
 
@@ -136,7 +136,7 @@ async def _closed_with(sock: ClientConnection) -> tuple[int | None, list[dict[st
     seen = []
     try:
         while True:
-            seen.append(json.loads(await asyncio.wait_for(sock.recv(), 10)))
+            seen.append(await recv(sock, 10))
     except ConnectionClosed as exc:
         return (exc.rcvd.code if exc.rcvd else None), seen
 

@@ -1,10 +1,9 @@
-"""A real ``demoshape serve`` in a subprocess on a free loopback port, and small protocol helpers."""
+"""A real ``demoshape serve`` in a subprocess on a free loopback port; the protocol helpers the tests use are
+:mod:`demoshape.tools.play_client`'s (``recv_json`` is its ``recv`` with a 10 s timeout)."""
 
 from __future__ import annotations
 
-import asyncio
 import atexit
-import json
 import signal
 import subprocess
 import uuid
@@ -12,9 +11,10 @@ from pathlib import Path
 from typing import Any
 
 import httpx
-from websockets.asyncio.client import ClientConnection, connect
+from websockets.asyncio.client import ClientConnection
 
 from demoshape.tools.devserver import free_port, start_server, wait_healthy
+from demoshape.tools.play_client import open_game, recv, recv_type
 
 FAST = {
     "DEMOSHAPE_TICK_RATE": "300",
@@ -103,23 +103,8 @@ class LiveServer:
 
 
 async def recv_json(ws: ClientConnection, timeout: float = 10.0) -> dict[str, Any]:
-    return json.loads(await asyncio.wait_for(ws.recv(), timeout))
+    """The next message, read by the one protocol client (:mod:`demoshape.tools.play_client`)."""
+    return await recv(ws, timeout)
 
 
-async def recv_type(ws: ClientConnection, kind: str, timeout: float = 10.0) -> dict[str, Any]:
-    """The next message of type ``kind`` (skipping states and acknowledgements)."""
-    loop = asyncio.get_running_loop()
-    end = loop.time() + timeout
-    while True:
-        msg = await recv_json(ws, max(0.01, end - loop.time()))
-        if msg["type"] == kind:
-            return msg
-
-
-async def open_game(url: str) -> tuple[ClientConnection, dict[str, Any]]:
-    ws = await connect(url, compression=None)
-    hello = await recv_json(ws)
-    assert hello["type"] == "hello"
-    await ws.send('{"type":"start"}')
-    game = await recv_type(ws, "game")
-    return ws, game
+__all__ = ["FAST", "LiveServer", "open_game", "recv_json", "recv_type"]
