@@ -1,0 +1,63 @@
+// The clock between the server's ticks and this page: states arrive at the tick rate, with the network's
+// jitter; the bird is drawn a little behind the newest tick, interpolated between ticks (or briefly
+// extrapolated), at the display's rate. Knows nothing of sockets or phases.
+
+/**
+ * Recent states by tick, and a mapping from tick to local time that follows the earliest arrivals (a
+ * min-filter that drifts up slowly), so that drawing a little behind the newest tick interpolates smoothly
+ * whatever the network's jitter.
+ */
+export class StateBuffer {
+  constructor(period) {
+    this.period = period;
+    this.states = [];
+    this.offset = null;
+    this.jitter = 0;
+  }
+
+  reset(state, nowMs) {
+    this.states = [state];
+    this.offset = nowMs - state.t * this.period;
+    this.jitter = 0;
+  }
+
+  push(state, nowMs) {
+    const sample = nowMs - state.t * this.period;
+    if (this.offset === null || sample - this.offset > 4 * this.period) {
+      this.offset = sample; // first state, or a pause/stall: re-synchronise
+    } else if (sample < this.offset) {
+      this.offset = sample;
+    } else {
+      const late = sample - this.offset;
+      this.jitter += (late - this.jitter) * 0.05;
+      this.offset += late * 0.01;
+    }
+    this.states.push(state);
+    if (this.states.length > 64) this.states.splice(0, this.states.length - 64);
+  }
+
+  delayTicks() {
+    return Math.min(3, Math.max(0.5, 0.5 + (1.5 * this.jitter) / this.period));
+  }
+
+  /** The bird at the local time `nowMs`: interpolated between ticks, or briefly extrapolated. */
+  sample(nowMs, final) {
+    const st = this.states;
+    if (st.length === 0) return null;
+    const last = st[st.length - 1];
+    if (this.offset === null) return last;
+    const tick = (nowMs - this.offset) / this.period - this.delayTicks();
+    if (tick >= last.t) {
+      if (final) return last;
+      const dt = Math.min(1.5, tick - last.t);
+      return { t: last.t + dt, x: last.x + dt, y: last.y + last.v * dt, v: last.v };
+    }
+    let i = st.length - 1;
+    while (i > 0 && st[i - 1].t > tick) i--;
+    if (i === 0) return st[0];
+    const a = st[i - 1];
+    const b = st[i];
+    const f = (tick - a.t) / (b.t - a.t);
+    return { t: tick, x: a.x + (b.x - a.x) * f, y: a.y + (b.y - a.y) * f, v: a.v + (b.v - a.v) * f };
+  }
+}
