@@ -18,17 +18,17 @@ from pathlib import Path
 from typing import Any
 
 import httpx
-import orjson
 import pytest
 from sqlalchemy import text
 
+from demoshape import protocol
 from demoshape.core.flappy import TRAJECTORY_FIELDS
 from demoshape.storage import data
 from demoshape.storage.db import make_engine, make_sessionmaker
 from demoshape.storage.models import EpisodeRecord
 from demoshape.tools.loadbots import Tally, run_load
+from demoshape.tools.play_client import open_raw
 from demoshape.tools.verify import verify_database
-from demoshape.tools.wsclient import open_socket
 from tests.support.live import LiveServer
 from tests.support.postgres import Cluster
 
@@ -138,10 +138,10 @@ class Player:
         self.sock: Any = None
 
     def on_text(self, raw: bytes) -> None:
-        msg = orjson.loads(raw)
+        msg = protocol.parse(raw)
         self.messages.append(msg)
         if msg["type"] == "state" and "over" not in msg and msg["y"] < msg["m"] - 4 and msg["v"] < 0:
-            self.sock.send_text('{"type":"flap"}')
+            self.sock.send_text(protocol.FLAP)
 
     def of(self, kind: str) -> list[dict[str, Any]]:
         return [m for m in self.messages if m["type"] == kind]
@@ -151,8 +151,8 @@ async def _start_players(url: str, n: int) -> list[Player]:
     players = []
     for _ in range(n):
         p = Player()
-        p.sock = await open_socket(url, p.on_text)
-        p.sock.send_text('{"type":"start"}')
+        p.sock = await open_raw(url, p.on_text)
+        p.sock.send_text(protocol.START)
         players.append(p)
     return players
 
@@ -199,7 +199,7 @@ def _outage(live: LiveServer, cluster: StoppableCluster) -> None:
         r = await asyncio.to_thread(httpx.post, f"{live.url}/api/sessions", json={"player": "x"}, timeout=10)
         assert r.status_code == 503 and r.json()["error"]["code"] == "database_unavailable"
         # a socket of a session the server has not seen yet needs the database: refused with 1013
-        fresh = await open_socket(f"{live.ws_url}?session=s&token=not-cached", lambda _: None)
+        fresh = await open_raw(f"{live.ws_url}?session=s&token=not-cached", lambda _: None)
         assert await asyncio.wait_for(fresh.closed, 10) == 1013
         fresh.abort()
         for p in players:
