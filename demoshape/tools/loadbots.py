@@ -160,8 +160,9 @@ class Bot:
         sock = await self._connect()
         while time.perf_counter() < self.deadline:
             game = asyncio.ensure_future(self._game(sock))
+            waiting: list[asyncio.Future[Any]] = [game, sock.closed]
             done, _ = await asyncio.wait(
-                {game, sock.closed}, timeout=self.deadline - time.perf_counter(), return_when=asyncio.FIRST_COMPLETED
+                waiting, timeout=self.deadline - time.perf_counter(), return_when=asyncio.FIRST_COMPLETED
             )
             if sock.closed in done:
                 self.tally.errors.append(f"a well-behaved socket was closed ({sock.closed.result()})")

@@ -28,7 +28,7 @@ GOLDEN = StudyConfig(
 """Every condition kind on the shipped cliff walk, with three scripted demonstrations (about a second)."""
 
 DEMONSTRATIONS = {"episodes": 3, "successful": 3, "episode_ids": ["bot-0-0:0", "bot-0-0:1", "bot-0-0:2"]}
-ANALYSES = [
+ANALYSES: list[dict[str, Any]] = [
     {
         "demos": 3,
         "radius": 2.0,

@@ -62,5 +62,7 @@ def test_view_of_a_state_frame_is_the_games_view() -> None:
     for _ in range(50):
         game.tick(game.state.t % 9 == 0)
     s = game.state
-    msg = protocol.parse(protocol.state_frame(s.t, s.x, s.y, s.v, game.tube, game.course.window_middle(game.tube), 0))
+    msg = protocol.parse(
+        protocol.state_frame(s.t, s.x, s.y, s.v, game.tube, game.course.window_middle(game.tube), False)
+    )
     assert View(y=msg["y"], v=msg["v"], window_middle=msg["m"], tube=msg["k"]) == view_of(game)
