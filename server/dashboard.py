@@ -24,12 +24,11 @@ from demoshape.core.analysis import analyze
 from demoshape.core.transfer import ValueScale, maze_values
 from demoshape.core.value_model import LinearValueModel
 from demoshape.presentation import figures
-from demoshape.server.api.deps import DbDep, Researcher
-from demoshape.server.api.routes.demonstrations import NO_NUL
-from demoshape.server.api.routes.jobs import Id
+from demoshape.server.api.deps import DbDep, Researcher, get_or_404
+from demoshape.server.api.types import NO_NUL, Id, Source
 from demoshape.server.errors import ApiError, responses
-from demoshape.storage import data, jobs
-from demoshape.storage.models import EpisodeRecord, GameRecord, Player
+from demoshape.storage import data
+from demoshape.storage.models import Analysis, EpisodeRecord, GameRecord, Player, Run
 
 PLOTLY_JS = Path(plotly.__file__).resolve().parent / "package_data" / "plotly.min.js"
 MAX_TRAJECTORIES = 200
@@ -42,7 +41,6 @@ api = APIRouter(prefix="/api", tags=["dashboard"], dependencies=[Researcher], re
 """Figures and the small lists the dashboard pages need."""
 
 Figure = dict[str, Any]
-Source = Literal["human", "bot"]
 
 
 @router.get("/dashboard/plotly.min.js", include_in_schema=False)
@@ -169,9 +167,7 @@ def counts(
 
 
 def _analysis_result(db: DbDep, analysis_id: str) -> dict[str, Any]:
-    row = jobs.get_analysis(db, analysis_id) if len(analysis_id) <= 32 else None
-    if row is None:
-        raise ApiError(404, "not_found", f"no analysis {analysis_id[:40]!r}")
+    row = get_or_404(db, Analysis, analysis_id, "analysis")
     if row.result is None:
         raise ApiError(404, "no_results", "the analysis has no results yet")
     return row.result
@@ -235,11 +231,8 @@ def analysis_values(
 # --- runs ---------------------------------------------------------------------------------------------------
 
 
-def _run_row(db: DbDep, run_id: str) -> Any:
-    row = jobs.get_run(db, run_id) if len(run_id) <= 32 else None
-    if row is None:
-        raise ApiError(404, "not_found", f"no run {run_id[:40]!r}")
-    return row
+def _run_row(db: DbDep, run_id: str) -> Run:
+    return get_or_404(db, Run, run_id, "run")
 
 
 def _run_results(db: DbDep, run_id: str) -> dict[str, Any]:

@@ -1,12 +1,17 @@
-"""Engines, sessions and migrations. SQLite gets WAL, a busy timeout and foreign keys on every connection."""
+"""Engines, sessions and migrations. SQLite gets WAL, a busy timeout and foreign keys on every connection.
+
+A unit of work is one ``with maker.begin() as db:`` (the API's request dependency opens the same); the data
+functions take that session and never commit.
+"""
 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TypeVar
 
 from alembic import command
 from alembic.config import Config
-from sqlalchemy import Engine, create_engine, event
+from sqlalchemy import Engine, create_engine, event, inspect, text
 from sqlalchemy.orm import Session, sessionmaker
 
 MIGRATIONS = Path(__file__).parent / "migrations"
@@ -33,6 +38,27 @@ def make_engine(url: str) -> Engine:
 
 def make_sessionmaker(engine: Engine) -> sessionmaker[Session]:
     return sessionmaker(engine, expire_on_commit=False)
+
+
+M = TypeVar("M")
+
+
+def key_length(model: type[object]) -> int | None:
+    """How many characters the primary key of ``model`` holds (None: not a bounded text key)."""
+    return getattr(inspect(model).primary_key[0].type, "length", None)
+
+
+def get_row(db: Session, model: type[M], key: str) -> M | None:
+    """The row with this primary key; None, without a query, for a key longer than its column holds."""
+    length = key_length(model)
+    if length is not None and len(key) > length:
+        return None
+    return db.get(model, key)
+
+
+def ping(db: Session) -> None:
+    """Raises unless the database answers."""
+    db.execute(text("SELECT 1"))
 
 
 def alembic_config(engine: Engine | None = None) -> Config:

@@ -1,10 +1,17 @@
-"""Typed dependencies shared by the routes."""
+"""Typed dependencies shared by the routes, and the lookup-or-404 they all answer unknown ids with.
+
+Transactions are framed in two ways only. A request gets its session from :data:`DbDep`: one transaction that
+commits when the route returns (before the response is sent, so a failed commit is an error response, and a
+client that got its 201 finds the row) and rolls back when it raises. Work outside a request (the writer
+thread, the job worker, a streamed export, start-up) opens ``with maker.begin() as db:`` per unit of work. Data
+functions in ``storage`` never commit.
+"""
 
 from __future__ import annotations
 
 import secrets
 from collections.abc import Iterator
-from typing import Annotated, Any
+from typing import Annotated, Any, TypeVar
 
 from fastapi import Depends, Request
 from fastapi.security import HTTPBearer
@@ -13,10 +20,16 @@ from sqlalchemy.orm import Session
 from demoshape.server.errors import ApiError
 from demoshape.server.play import Hub
 from demoshape.server.settings import Settings
+from demoshape.storage.db import get_row, key_length
+
+M = TypeVar("M")
+SHOWN = 40
+"""Characters of an unknown id a 404 message repeats (at least; ids that fit their column are shown whole)."""
 
 
 def get_db(request: Request) -> Iterator[Session]:
-    with request.app.state.sessions() as db:
+    """The request's transaction: committed when the route returns, rolled back when it raises."""
+    with request.app.state.sessions.begin() as db:
         yield db
 
 
@@ -48,10 +61,19 @@ def require_researcher(request: Request, _declared: Annotated[object, Depends(_b
         raise ApiError(403, "invalid_token", "the bearer token is not the researcher token")
 
 
-DbDep = Annotated[Session, Depends(get_db)]
+DbDep = Annotated[Session, Depends(get_db, scope="function")]
+"""``scope="function"``: the commit happens before the response is sent, not after."""
 HubDep = Annotated[Hub, Depends(get_hub)]
 SettingsDep = Annotated[Settings, Depends(get_settings)]
 Researcher = Depends(require_researcher)
+
+
+def get_or_404(db: Session, model: type[M], key: str, what: str) -> M:
+    """The ``model`` row whose primary key is ``key``, or the 404 ``not_found`` error naming ``what``."""
+    row = get_row(db, model, key)
+    if row is None:
+        raise ApiError(404, "not_found", f"no {what} {key[: max(SHOWN, key_length(model) or 0)]!r}")
+    return row
 
 
 def _query_names(dependant: Any) -> set[str]:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import io
 from collections.abc import Iterator
 from datetime import datetime
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any
 
 import numpy as np
 from fastapi import APIRouter, Depends, Path, Query, Request, Response
@@ -16,22 +16,17 @@ from sqlalchemy.orm import Session
 
 from demoshape.core.demos_format import Demonstration, DemosFormatError, dumps, iter_lines, loads
 from demoshape.core.flappy import TRAJECTORY_FIELDS
-from demoshape.server.api.deps import DbDep, Researcher
+from demoshape.server.api.deps import DbDep, Researcher, get_or_404
+from demoshape.server.api.types import MAX_INT as MAX_INT  # re-exported until routes/jobs.py imports types
+from demoshape.server.api.types import MAX_PAGE, Offset, Source, Text
+from demoshape.server.api.types import NO_NUL as NO_NUL
 from demoshape.server.errors import ApiError, responses
 from demoshape.storage import data
 from demoshape.storage.models import EpisodeRecord, GameRecord
 
 router = APIRouter(tags=["demonstrations"])
 
-MAX_PAGE = 500
 MAX_ID_LENGTH = 64
-MAX_INT = 2**31 - 1
-"""Largest offset or length a query may name (the database's integers overflow further out)."""
-
-
-NO_NUL = r"^[^\x00]*$"
-"""Text parameters never hold NUL (PostgreSQL cannot store it; see ``server.app._ApiGuard``)."""
-Text = Annotated[str | None, Query(pattern=NO_NUL)]
 EpisodeId = Annotated[str, Path(pattern=NO_NUL, description="<game_id>:<index>")]
 GameId = Annotated[str, Path(pattern=NO_NUL)]
 
@@ -52,7 +47,7 @@ IsoDate = Annotated[datetime | None, BeforeValidator(_iso), Query(description="I
 def _filter(
     player: Text = None,
     success: bool | None = None,
-    source: Literal["human", "bot"] | None = None,
+    source: Source | None = None,
     since: IsoDate = None,
     until: IsoDate = None,
     min_length: Annotated[int | None, Query(ge=0, le=MAX_INT)] = None,
@@ -100,7 +95,7 @@ def list_demonstrations(
     db: DbDep,
     f: FilterDep,
     limit: Annotated[int, Query(ge=1, le=MAX_PAGE)] = 50,
-    offset: Annotated[int, Query(ge=0, le=MAX_INT)] = 0,
+    offset: Offset = 0,
 ) -> dict[str, Any]:
     """Stored episodes matching the filters, oldest first, one page at a time."""
     total = data.count_demonstrations(db, f)
@@ -118,7 +113,7 @@ def export_jsonl(request: Request, f: FilterDep) -> StreamingResponse:
     sessions = request.app.state.sessions
 
     def lines() -> Iterator[bytes]:
-        with sessions() as db:
+        with sessions.begin() as db:  # the stream outlives the request's own transaction
             batch: list[Demonstration] = []
             for d in data.iter_demonstrations(db, f):
                 batch.append(d)
@@ -180,7 +175,7 @@ def export_npz(db: DbDep, f: FilterDep) -> Response:
         }
     },
 )
-async def import_jsonl(request: Request) -> dict[str, Any]:
+async def import_jsonl(request: Request, db: DbDep) -> dict[str, Any]:
     """Demonstrations JSON Lines in the body. The whole file is validated first: a bad line gets a 422 naming
     the line and field, and nothing of the file is stored."""
     limit = request.app.state.settings.max_import_bytes
@@ -190,10 +185,10 @@ async def import_jsonl(request: Request) -> dict[str, Any]:
     body = await request.body()
     if len(body) > limit:
         raise ApiError(413, "too_large", f"imports are at most {limit} bytes")
-    return await run_in_threadpool(_import, request.app.state.sessions, body)
+    return await run_in_threadpool(_import, db, body)
 
 
-def _import(sessions: Any, body: bytes) -> dict[str, Any]:
+def _import(db: Session, body: bytes) -> dict[str, Any]:
     try:
         text = body.decode("utf-8")
     except UnicodeDecodeError as exc:
@@ -207,12 +202,10 @@ def _import(sessions: Any, body: bytes) -> dict[str, Any]:
     if not demos:
         raise ApiError(422, "invalid_demonstrations", "the file holds no demonstrations", line=None, field=None)
     _check_consistent(text, demos)
-    db: Session
-    with sessions() as db, db.begin():
-        taken = data.existing_game_ids(db, {d.game_id for d in demos})
-        if taken:
-            raise ApiError(409, "conflict", f"games already stored: {sorted(taken)[:5]}", game_ids=sorted(taken))
-        n = data.import_demonstrations(db, demos)
+    taken = data.existing_game_ids(db, {d.game_id for d in demos})
+    if taken:
+        raise ApiError(409, "conflict", f"games already stored: {sorted(taken)[:5]}", game_ids=sorted(taken))
+    n = data.import_demonstrations(db, demos)
     return {"imported": n, "games": len({d.game_id for d in demos})}
 
 
@@ -290,18 +283,15 @@ def get_demonstration(episode_id: EpisodeId, db: DbDep) -> dict[str, Any]:
 def delete_demonstration(episode_id: EpisodeId, db: DbDep) -> dict[str, Any]:
     """Removes one stored episode (researcher only)."""
     game_id, index = _parse_id(episode_id)
-    with db.begin():
-        if not data.delete_demonstration(db, game_id, index):
-            raise ApiError(404, "not_found", f"no demonstration {episode_id!r}")
+    if not data.delete_demonstration(db, game_id, index):
+        raise ApiError(404, "not_found", f"no demonstration {episode_id!r}")
     return {"deleted": episode_id}
 
 
 @router.get("/games/{game_id}", responses=responses(404))
 def get_game(game_id: GameId, db: DbDep) -> dict[str, Any]:
     """A game's seed, physics, input log and how it ended."""
-    g = data.get_game(db, game_id)
-    if g is None:
-        raise ApiError(404, "not_found", f"no game {game_id!r}")
+    g = get_or_404(db, GameRecord, game_id, "game")
     return {
         "game_id": g.id,
         "session_id": g.session_id,

@@ -5,11 +5,11 @@ from __future__ import annotations
 from typing import Any
 
 from fastapi import APIRouter
-from sqlalchemy import text
 
 from demoshape.server.api.deps import DbDep, HubDep, SettingsDep
 from demoshape.server.errors import ApiError
 from demoshape.storage import data
+from demoshape.storage.db import ping
 
 router = APIRouter(tags=["health"])
 
@@ -18,7 +18,7 @@ router = APIRouter(tags=["health"])
 def health(db: DbDep, hub: HubDep, settings: SettingsDep) -> dict[str, Any]:
     """``{"status": "ok"}`` when the database answers; 503 otherwise."""
     try:
-        db.execute(text("SELECT 1"))
+        ping(db)
     except Exception as exc:
         raise ApiError(503, "database_unavailable", f"the database does not answer: {type(exc).__name__}") from None
     return {

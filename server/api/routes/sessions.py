@@ -80,17 +80,11 @@ def create_session(body: SessionIn, request: Request, db: DbDep, hub: HubDep, se
     token = secrets.token_urlsafe(32)
     session_id = uuid.uuid4().hex
     h = hash_token(token)
-    with db.begin():
-        row = data.create_session(
-            db,
-            session_id=session_id,
-            player_name=name,
-            source=body.source,
-            token_hash=h,
-            client_address=address,
-        )
-        player_id = row.player_id
-    hub.remember(SessionInfo(id=session_id, player_id=player_id, player=name, source=body.source, token_hash=h))
+    row = data.create_session(
+        db, session_id=session_id, player_name=name, source=body.source, token_hash=h, client_address=address
+    )
+    # the token is known only to this response, which is sent after the commit: nothing can use it sooner
+    hub.remember(SessionInfo(id=session_id, player_id=row.player_id, player=name, source=body.source, token_hash=h))
     return SessionOut(
         session_id=session_id,
         token=token,
