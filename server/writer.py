@@ -22,12 +22,10 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-from sqlalchemy import update
 from sqlalchemy.exc import DBAPIError
 from sqlalchemy.orm import Session, sessionmaker
 
 from demoshape.storage import data
-from demoshape.storage.models import GameRecord, utcnow
 
 log = logging.getLogger("demoshape.writer")
 
@@ -42,14 +40,6 @@ def _is_connection_error(exc: Exception) -> bool:
         exc.connection_invalidated
         or "OperationalError" in type(exc).__name__
         or type(exc.orig).__name__ in ("OperationalError", "InterfaceError")
-    )
-
-
-def _mark_failed(db: Session, game_ids: set[str]) -> None:
-    db.execute(
-        update(GameRecord)
-        .where(GameRecord.id.in_(sorted(game_ids)), GameRecord.status == "playing")
-        .values(status="interrupted", end_reason="storage_error", ended_at=utcnow())
     )
 
 
@@ -147,7 +137,7 @@ class Writer:
             try:
                 with self._sessions.begin() as db:
                     if self._to_mark:
-                        _mark_failed(db, self._to_mark)
+                        data.mark_failed(db, self._to_mark)
                     data.write_batch(db, games, episodes)
                 self._to_mark.clear()
                 break

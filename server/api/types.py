@@ -26,3 +26,5 @@ Offset = Annotated[int, Query(ge=0, le=MAX_INT)]
 """Items of a list to skip."""
 Source = Literal["human", "bot"]
 """Who played: a person, or the scripted demonstrator."""
+Number = int | float
+"""A number of a response that is passed through as stored: an int stays an int, a float a float."""
