@@ -15,7 +15,7 @@ from typing import Any
 from sqlalchemy import case, func, select, update
 from sqlalchemy.orm import Session
 
-from demoshape.storage.models import FINISHED_STATUSES, Analysis, Job, Run, utcnow
+from demoshape.storage.models import FINISHED_STATUSES, Analysis, Job, JobStatus, Run, utcnow
 
 
 def new_id() -> str:
@@ -34,7 +34,7 @@ def create_job(
     job = Job(
         id=job_id or new_id(),
         kind=kind,
-        status="queued",
+        status=JobStatus.QUEUED,
         params=params,
         total=total,
         done=0,
@@ -72,22 +72,24 @@ def requeue_stale(db: Session, stale_before: datetime) -> int:
     """Running jobs whose worker stopped beating before ``stale_before`` go back to the queue."""
     result = db.execute(
         update(Job)
-        .where(Job.status == "running", (Job.heartbeat_at < stale_before) | (Job.heartbeat_at.is_(None)))
-        .values(status="queued", worker=None)
+        .where(Job.status == JobStatus.RUNNING, (Job.heartbeat_at < stale_before) | (Job.heartbeat_at.is_(None)))
+        .values(status=JobStatus.QUEUED, worker=None)
     )
     return int(result.rowcount)  # type: ignore[attr-defined]
 
 
 def claim_next(db: Session, worker: str) -> Job | None:
     """The oldest queued job, now running for ``worker``; None when the queue is empty or another won."""
-    candidate = db.scalar(select(Job.id).where(Job.status == "queued").order_by(Job.created_at, Job.id).limit(1))
+    candidate = db.scalar(
+        select(Job.id).where(Job.status == JobStatus.QUEUED).order_by(Job.created_at, Job.id).limit(1)
+    )
     if candidate is None:
         return None
     now = utcnow()
     result = db.execute(
         update(Job)
-        .where(Job.id == candidate, Job.status == "queued")
-        .values(status="running", worker=worker, started_at=now, heartbeat_at=now, attempts=Job.attempts + 1)
+        .where(Job.id == candidate, Job.status == JobStatus.QUEUED)
+        .values(status=JobStatus.RUNNING, worker=worker, started_at=now, heartbeat_at=now, attempts=Job.attempts + 1)
     )
     if result.rowcount != 1:  # type: ignore[attr-defined]
         return None
@@ -98,7 +100,7 @@ def claim_next(db: Session, worker: str) -> Job | None:
 
 
 def _ours(job_id: str, worker: str) -> Any:
-    return (Job.id == job_id) & (Job.status == "running") & (Job.worker == worker)
+    return (Job.id == job_id) & (Job.status == JobStatus.RUNNING) & (Job.worker == worker)
 
 
 def heartbeat(db: Session, job_id: str, worker: str, done: int, stage: str | None) -> tuple[bool, bool]:
@@ -130,24 +132,26 @@ def finish(
     if status not in FINISHED_STATUSES:
         raise ValueError(f"not a final status: {status}")
     values: dict[str, Any] = {"status": status, "error": error, "result": result, "finished_at": utcnow()}
-    if status == "succeeded":
+    if status == JobStatus.SUCCEEDED:
         values["done"] = Job.total
     return db.execute(update(Job).where(_ours(job_id, worker)).values(**values)).rowcount == 1  # type: ignore[attr-defined]
 
 
 def release(db: Session, job_id: str, worker: str) -> bool:
     """A worker that stops (shutdown) hands its job back to the queue."""
-    result = db.execute(update(Job).where(_ours(job_id, worker)).values(status="queued", worker=None))
+    result = db.execute(update(Job).where(_ours(job_id, worker)).values(status=JobStatus.QUEUED, worker=None))
     return bool(result.rowcount)  # type: ignore[attr-defined]
 
 
 def request_cancel(db: Session, job_id: str) -> Job | None:
     """A queued job is cancelled at once; a running one when its worker next looks (within a heartbeat)."""
     queued = db.execute(
-        update(Job).where(Job.id == job_id, Job.status == "queued").values(status="cancelled", finished_at=utcnow())
+        update(Job)
+        .where(Job.id == job_id, Job.status == JobStatus.QUEUED)
+        .values(status=JobStatus.CANCELLED, finished_at=utcnow())
     )
     if queued.rowcount != 1:  # type: ignore[attr-defined]
-        db.execute(update(Job).where(Job.id == job_id, Job.status == "running").values(cancel_requested=True))
+        db.execute(update(Job).where(Job.id == job_id, Job.status == JobStatus.RUNNING).values(cancel_requested=True))
     job = db.get(Job, job_id)
     if job is not None:
         db.refresh(job)

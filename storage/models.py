@@ -9,6 +9,7 @@ replay.
 from __future__ import annotations
 
 from datetime import UTC, datetime
+from enum import StrEnum
 from typing import Any
 
 from sqlalchemy import (
@@ -34,6 +35,50 @@ NAMING_CONVENTION = {
     "fk": "fk_%(table_name)s_%(column_0_name)s_%(referred_table_name)s",
     "pk": "pk_%(table_name)s",
 }
+
+
+class GameStatus(StrEnum):
+    """``games.status``."""
+
+    PLAYING = "playing"
+    OVER = "over"
+    """The bird hit something."""
+    ENDED = "ended"
+    """Stopped from outside: the player, a closed socket, a server shutting down."""
+    INTERRUPTED = "interrupted"
+    """The server died, or the database lost the game's writes."""
+    IMPORTED = "imported"
+
+
+class EndReason(StrEnum):
+    """``games.end_reason``: why a game ended (also the ``reason`` of the protocol's ``over`` frame)."""
+
+    CRASHED = "crashed"
+    ENDED = "ended"
+    SERVER_STOPPED = "server_stopped"
+    STORAGE_ERROR = "storage_error"
+    IMPORTED = "imported"
+
+
+class JobStatus(StrEnum):
+    """``jobs.status``."""
+
+    QUEUED = "queued"
+    RUNNING = "running"
+    SUCCEEDED = "succeeded"
+    FAILED = "failed"
+    CANCELLED = "cancelled"
+
+
+class JobKind(StrEnum):
+    """``jobs.kind``."""
+
+    ANALYSIS = "analysis"
+    RUN = "run"
+
+
+JOB_STATUSES = tuple(JobStatus)
+FINISHED_STATUSES = (JobStatus.SUCCEEDED, JobStatus.FAILED, JobStatus.CANCELLED)
 
 
 def utcnow() -> datetime:
@@ -85,9 +130,9 @@ class GameRecord(Base):
     n_ticks: Mapped[int] = mapped_column(Integer, default=0)
     """Ticks covered by the stored episodes (and by ``flap_ticks``)."""
     status: Mapped[str] = mapped_column(String(16))
-    """``playing``, ``over`` (hit something), ``ended`` (stopped from outside), ``interrupted`` (server died),
-    ``imported``."""
+    """One of :class:`GameStatus`."""
     end_reason: Mapped[str | None] = mapped_column(String(32))
+    """One of :class:`EndReason` once the game ended."""
     started_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
     ended_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True))
 
@@ -129,10 +174,6 @@ class EpisodeRecord(Base):
     game: Mapped[GameRecord] = relationship(back_populates="episodes")
 
 
-JOB_STATUSES = ("queued", "running", "succeeded", "failed", "cancelled")
-FINISHED_STATUSES = ("succeeded", "failed", "cancelled")
-
-
 class Job(Base):
     """Work run in the background (an analysis or a learning run), persistent so that it survives restarts.
 
@@ -145,9 +186,9 @@ class Job(Base):
 
     id: Mapped[str] = mapped_column(String(32), primary_key=True)
     kind: Mapped[str] = mapped_column(String(32), index=True)
-    """``analysis`` or ``run``."""
+    """One of :class:`JobKind`."""
     status: Mapped[str] = mapped_column(String(16), index=True)
-    """One of :data:`JOB_STATUSES`."""
+    """One of :class:`JobStatus`."""
     params: Mapped[dict[str, Any]] = mapped_column(JSON)
     idempotency_key: Mapped[str | None] = mapped_column(String(128), unique=True)
     done: Mapped[int] = mapped_column(BigInteger, default=0)

@@ -12,7 +12,7 @@ from demoshape.core.flappy import TRAJECTORY_FIELDS, Physics, replay
 from demoshape.server.settings import Settings
 from demoshape.storage import data
 from demoshape.storage.db import make_engine, make_sessionmaker, upgrade
-from demoshape.storage.models import GameRecord
+from demoshape.storage.models import GameRecord, GameStatus
 
 
 @dataclass(frozen=True)
@@ -27,7 +27,7 @@ class GameCheck:
 def check_game(g: GameRecord) -> GameCheck:
     """Whether the stored episodes of ``g`` are exactly those of its replay (bar the one in flight)."""
     stored = list(g.episodes)
-    if g.status == "imported":
+    if g.status == GameStatus.IMPORTED:
         indices = [e.index for e in stored]
         if indices != list(range(len(indices))):
             return GameCheck(g.id, True, len(stored), "partial import: not replayable", skipped=True)
@@ -48,7 +48,7 @@ def check_game(g: GameRecord) -> GameCheck:
             if mine.shape != theirs.shape or not np.array_equal(mine, theirs):
                 return GameCheck(g.id, False, len(stored), f"episode {e.index}: {name} differs from the replay")
     missing = [i for i, r in replayed.items() if i not in {e.index for e in stored} and r.complete]
-    if missing and g.status != "imported":
+    if missing and g.status != GameStatus.IMPORTED:
         return GameCheck(g.id, False, len(stored), f"complete episodes missing from the database: {missing}")
     return GameCheck(g.id, True, len(stored))
 
@@ -60,7 +60,7 @@ def verify_database(db: Session) -> list[GameCheck]:
 def run_verify(settings: Settings, as_json: bool = False) -> int:
     engine = make_engine(settings.resolved_database_url())
     upgrade(engine)
-    with make_sessionmaker(engine)() as db:
+    with make_sessionmaker(engine).begin() as db:
         checks = verify_database(db)
     engine.dispose()
     bad = [c for c in checks if not c.ok]

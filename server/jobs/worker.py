@@ -28,6 +28,7 @@ from demoshape.server.jobs import work
 from demoshape.server.jobs.config import WorkerConfig
 from demoshape.storage import data, jobs
 from demoshape.storage.db import make_engine, make_sessionmaker, upgrade
+from demoshape.storage.models import JobKind, JobStatus
 
 log = logging.getLogger("demoshape.worker")
 POLL_SECONDS = 0.5
@@ -99,7 +100,7 @@ class JobRunner:
         except Stop as stop:
             with self.maker.begin() as db:
                 if stop.reason == "cancelled":
-                    jobs.finish(db, job_id, self.name, "cancelled")
+                    jobs.finish(db, job_id, self.name, JobStatus.CANCELLED)
                 elif stop.reason == "shutdown":
                     jobs.release(db, job_id, self.name)
         except Exception as exc:
@@ -109,7 +110,7 @@ class JobRunner:
                     db,
                     job_id,
                     self.name,
-                    "failed",
+                    JobStatus.FAILED,
                     error=f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=8)}",
                 )
         finally:
@@ -148,8 +149,8 @@ class JobRunner:
 
     def _compute(self, job_id: str, kind: str, params: dict[str, Any], flags: _Flags) -> None:
         tick = self._tick(flags)
-        if kind == "analysis":
-            with self.maker() as db:
+        if kind == JobKind.ANALYSIS:
+            with self.maker.begin() as db:
                 demos = data.demonstrations_by_ids(db, params["episode_ids"])
             result = work.compute_analysis(params, demos, tick)
             with self.maker.begin() as db:
@@ -160,13 +161,13 @@ class JobRunner:
                     "analysis_id": row.id if row else None,
                     "r2": {r: a["r2"] for r, a in result["radii"].items()},
                 }
-                jobs.finish(db, job_id, self.name, "succeeded", result=summary)
+                jobs.finish(db, job_id, self.name, JobStatus.SUCCEEDED, result=summary)
             return
-        if kind == "run":
+        if kind == JobKind.RUN:
             config = StudyConfig.from_dict(params["config"])
             demos = None
             if params.get("episode_ids") is not None:
-                with self.maker() as db:
+                with self.maker.begin() as db:
                     demos = data.demonstrations_by_ids(db, params["episode_ids"])
 
             def on_partial(doc: dict[str, Any]) -> None:
@@ -192,7 +193,7 @@ class JobRunner:
                     "wall_s": result["timing"]["wall_s"],
                     "agent_steps": result["timing"]["agent_steps"],
                 }
-                jobs.finish(db, job_id, self.name, "succeeded", result=summary)
+                jobs.finish(db, job_id, self.name, JobStatus.SUCCEEDED, result=summary)
             return
         raise ValueError(f"unknown job kind {kind!r}")
 

@@ -13,7 +13,7 @@ from sqlalchemy.orm import Session
 from demoshape.core.demos_format import Demonstration
 from demoshape.core.flappy import TRAJECTORY_FIELDS, Physics
 from demoshape.storage.data.codec import arrays_of, episode_id, pack, split_episode_id
-from demoshape.storage.models import EpisodeRecord, GameRecord, Player, utcnow
+from demoshape.storage.models import EndReason, EpisodeRecord, GameRecord, GameStatus, Player, utcnow
 
 @dataclass(frozen=True)
 class DemoFilter:
@@ -131,8 +131,8 @@ def import_demonstrations(db: Session, demos: Sequence[Demonstration]) -> int:
                 physics=d.physics.to_dict(),
                 flap_ticks=[],
                 n_ticks=0,
-                status="imported",
-                end_reason="imported",
+                status=GameStatus.IMPORTED,
+                end_reason=EndReason.IMPORTED,
                 ended_at=utcnow(),
             )
             games[d.game_id] = g

@@ -17,6 +17,14 @@ from sqlalchemy.orm import Session
 from demoshape.core.demos_format import Demonstration, DemosFormatError, dumps, iter_lines, loads
 from demoshape.core.flappy import TRAJECTORY_FIELDS
 from demoshape.server.api.deps import DbDep, Researcher, get_or_404
+from demoshape.server.api.routes.demonstration_models import (
+    Deleted,
+    DemonstrationOut,
+    DemonstrationPage,
+    DemonstrationSummary,
+    GameOut,
+    Imported,
+)
 from demoshape.server.api.types import MAX_INT as MAX_INT  # re-exported until routes/jobs.py imports types
 from demoshape.server.api.types import MAX_PAGE, Offset, Source, Text
 from demoshape.server.api.types import NO_NUL as NO_NUL
@@ -79,8 +87,12 @@ def _summary(e: EpisodeRecord, g: GameRecord, player: str) -> dict[str, Any]:
         "length": e.length,
         "start_tick": e.start_tick,
         "window_middle": e.window_middle,
-        "created_at": e.created_at.isoformat() if e.created_at else None,
+        "created_at": _iso_text(e.created_at),
     }
+
+
+def _iso_text(value: datetime | None) -> str | None:
+    return value.isoformat() if value else None
 
 
 def _parse_id(episode_id: str) -> tuple[str, int]:
@@ -90,17 +102,18 @@ def _parse_id(episode_id: str) -> tuple[str, int]:
     return parts
 
 
-@router.get("/demonstrations", responses=responses(422))
+@router.get("/demonstrations", response_model=DemonstrationPage, responses=responses(422))
 def list_demonstrations(
     db: DbDep,
     f: FilterDep,
     limit: Annotated[int, Query(ge=1, le=MAX_PAGE)] = 50,
     offset: Offset = 0,
-) -> dict[str, Any]:
+) -> DemonstrationPage:
     """Stored episodes matching the filters, oldest first, one page at a time."""
     total = data.count_demonstrations(db, f)
     rows = data.list_demonstrations(db, f, limit=limit, offset=offset)
-    return {"total": total, "limit": limit, "offset": offset, "items": [_summary(*r) for r in rows]}
+    items = [DemonstrationSummary.model_validate(_summary(*r)) for r in rows]
+    return DemonstrationPage(total=total, limit=limit, offset=offset, items=items)
 
 
 @router.get(
@@ -165,6 +178,7 @@ def export_npz(db: DbDep, f: FilterDep) -> Response:
 @router.post(
     "/demonstrations/import",
     status_code=201,
+    response_model=Imported,
     dependencies=[Researcher],
     responses=responses(401, 403, 409, 413, 422),
     openapi_extra={
@@ -175,7 +189,7 @@ def export_npz(db: DbDep, f: FilterDep) -> Response:
         }
     },
 )
-async def import_jsonl(request: Request, db: DbDep) -> dict[str, Any]:
+async def import_jsonl(request: Request, db: DbDep) -> Imported:
     """Demonstrations JSON Lines in the body. The whole file is validated first: a bad line gets a 422 naming
     the line and field, and nothing of the file is stored."""
     limit = request.app.state.settings.max_import_bytes
@@ -188,7 +202,7 @@ async def import_jsonl(request: Request, db: DbDep) -> dict[str, Any]:
     return await run_in_threadpool(_import, db, body)
 
 
-def _import(db: Session, body: bytes) -> dict[str, Any]:
+def _import(db: Session, body: bytes) -> Imported:
     try:
         text = body.decode("utf-8")
     except UnicodeDecodeError as exc:
@@ -206,7 +220,7 @@ def _import(db: Session, body: bytes) -> dict[str, Any]:
     if taken:
         raise ApiError(409, "conflict", f"games already stored: {sorted(taken)[:5]}", game_ids=sorted(taken))
     n = data.import_demonstrations(db, demos)
-    return {"imported": n, "games": len({d.game_id for d in demos})}
+    return Imported(imported=n, games=len({d.game_id for d in demos}))
 
 
 def _check_consistent(text: str, demos: list[Demonstration]) -> None:
@@ -262,47 +276,55 @@ def _check_consistent(text: str, demos: list[Demonstration]) -> None:
                 )
 
 
-@router.get("/demonstrations/{episode_id}", responses=responses(404))
-def get_demonstration(episode_id: EpisodeId, db: DbDep) -> dict[str, Any]:
+@router.get("/demonstrations/{episode_id}", response_model=DemonstrationOut, responses=responses(404))
+def get_demonstration(episode_id: EpisodeId, db: DbDep) -> DemonstrationOut:
     """One episode with its game's seed and physics and its per-tick trajectory."""
     game_id, index = _parse_id(episode_id)
     row = data.get_demonstration(db, game_id, index)
     if row is None:
         raise ApiError(404, "not_found", f"no demonstration {episode_id!r}")
     e, g, player = row
-    out = _summary(e, g, player)
-    out |= {
-        "seed": g.seed,
-        "physics": g.physics,
-        "trajectory": {name: values.tolist() for name, values in data.arrays_of(e).items()},
-    }
-    return out
+    return DemonstrationOut.model_validate(
+        _summary(e, g, player)
+        | {
+            "seed": g.seed,
+            "physics": g.physics,
+            "trajectory": {name: values.tolist() for name, values in data.arrays_of(e).items()},
+        }
+    )
 
 
-@router.delete("/demonstrations/{episode_id}", dependencies=[Researcher], responses=responses(401, 403, 404))
-def delete_demonstration(episode_id: EpisodeId, db: DbDep) -> dict[str, Any]:
+@router.delete(
+    "/demonstrations/{episode_id}",
+    response_model=Deleted,
+    dependencies=[Researcher],
+    responses=responses(401, 403, 404),
+)
+def delete_demonstration(episode_id: EpisodeId, db: DbDep) -> Deleted:
     """Removes one stored episode (researcher only)."""
     game_id, index = _parse_id(episode_id)
     if not data.delete_demonstration(db, game_id, index):
         raise ApiError(404, "not_found", f"no demonstration {episode_id!r}")
-    return {"deleted": episode_id}
+    return Deleted(deleted=episode_id)
 
 
-@router.get("/games/{game_id}", responses=responses(404))
-def get_game(game_id: GameId, db: DbDep) -> dict[str, Any]:
+@router.get("/games/{game_id}", response_model=GameOut, responses=responses(404))
+def get_game(game_id: GameId, db: DbDep) -> GameOut:
     """A game's seed, physics, input log and how it ended."""
     g = get_or_404(db, GameRecord, game_id, "game")
-    return {
-        "game_id": g.id,
-        "session_id": g.session_id,
-        "source": g.source,
-        "seed": g.seed,
-        "physics": g.physics,
-        "flap_ticks": g.flap_ticks,
-        "n_ticks": g.n_ticks,
-        "status": g.status,
-        "end_reason": g.end_reason,
-        "episodes": len(g.episodes),
-        "started_at": g.started_at.isoformat() if g.started_at else None,
-        "ended_at": g.ended_at.isoformat() if g.ended_at else None,
-    }
+    return GameOut.model_validate(
+        {
+            "game_id": g.id,
+            "session_id": g.session_id,
+            "source": g.source,
+            "seed": g.seed,
+            "physics": g.physics,
+            "flap_ticks": g.flap_ticks,
+            "n_ticks": g.n_ticks,
+            "status": g.status,
+            "end_reason": g.end_reason,
+            "episodes": len(g.episodes),
+            "started_at": _iso_text(g.started_at),
+            "ended_at": _iso_text(g.ended_at),
+        }
+    )

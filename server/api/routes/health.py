@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Literal
 
 from fastapi import APIRouter
+from pydantic import BaseModel, Field
 
 from demoshape.server.api.deps import DbDep, HubDep, SettingsDep
 from demoshape.server.errors import ApiError
@@ -14,7 +15,44 @@ from demoshape.storage.db import ping
 router = APIRouter(tags=["health"])
 
 
-@router.get("/health")
+class TickMs(BaseModel):
+    """The ticker's own work per tick (ms) over the last 10,000 ticks; null before the first tick."""
+
+    p50: float | None
+    p99: float | None
+    max: float | None
+
+
+class HealthOut(BaseModel):
+    status: Literal["ok"]
+    database: str = Field(description="sqlite or postgresql")
+    tick_rate: float
+    live_games: int
+    sockets: int
+    ticks: int
+    episodes_finished: int
+    episodes_stored: int
+    writes_pending: int
+    writes_failed: int
+    tick_ms: TickMs
+
+
+class SourceCounts(BaseModel):
+    episodes: int
+    successful_episodes: int
+
+
+class StatsOut(BaseModel):
+    players: int
+    sessions: int
+    games: int
+    episodes: int
+    successful_episodes: int
+    success_rate: float | None = Field(description="null before the first episode")
+    by_source: dict[str, SourceCounts]
+
+
+@router.get("/health", response_model=HealthOut)
 def health(db: DbDep, hub: HubDep, settings: SettingsDep) -> dict[str, Any]:
     """``{"status": "ok"}`` when the database answers; 503 otherwise."""
     try:
@@ -36,7 +74,7 @@ def health(db: DbDep, hub: HubDep, settings: SettingsDep) -> dict[str, Any]:
     }
 
 
-@router.get("/stats")
+@router.get("/stats", response_model=StatsOut)
 def stats(db: DbDep) -> dict[str, Any]:
     """Counts of players, sessions, games and episodes, and the success rate of episodes."""
     return data.stats(db)
