@@ -12,7 +12,8 @@ from demoshape.core.demonstrator import play
 from demoshape.core.demos_format import from_game
 from demoshape.core.flappy import TRAJECTORY_FIELDS, Physics
 from demoshape.storage import data
-from demoshape.storage.db import make_engine, make_sessionmaker, upgrade
+from demoshape.storage.db import get_row, key_length, make_engine, make_sessionmaker, upgrade
+from demoshape.storage.models import EndReason, GameRecord, GameStatus
 from demoshape.tools.verify import verify_database
 
 
@@ -120,3 +121,33 @@ def test_import_and_interrupted_games(sessions: sessionmaker[Session]) -> None:
         g = data.get_game(db, "live-1")
         assert g is not None and g.status == "interrupted"
         assert all(c.ok for c in verify_database(db))
+
+
+def test_dashboard_counts_per_player_reads_and_lookups(sessions: sessionmaker[Session]) -> None:
+    n1 = _record_game(sessions, "a" * 32, seed=1)
+    n2 = _record_game(sessions, "b" * 32, seed=2, source="human")
+    with sessions.begin() as db:
+        assert data.player_counts(db) == [
+            {"player": "p1", "source": "bot", "episodes": n1, "successful": n1 - 1},
+            {"player": "p2", "source": "human", "episodes": n2, "successful": n2 - 1},
+        ]
+        outcomes = data.episode_outcomes(db, "human")
+        assert len(outcomes) == n2 and sum(ok for _, ok in outcomes) == n2 - 1
+        assert len(data.episode_outcomes(db)) == n1 + n2
+        assert [g.id for g in data.games_of_player(db, "p1")] == ["a" * 32]
+        stored = data.episodes_of_player(db, "p2")
+        assert sorted(stored) == sorted(data.episode_id("b" * 32, i) for i in range(n2))
+        assert data.games_of_player(db, "nobody") == [] and data.episodes_of_player(db, "nobody") == {}
+        assert get_row(db, GameRecord, "a" * 32) is not None
+        assert get_row(db, GameRecord, "a" * 65) is None and key_length(GameRecord) == 64
+    with sessions.begin() as db:
+        s = data.create_session(
+            db, session_id="s" * 32, player_name="x", source="human", token_hash="h" * 64, client_address=None
+        )
+        data.write_batch(db, [data.NewGame("live-1", s.id, s.player_id, "human", 5, Physics().to_dict())], [])
+    with sessions.begin() as db:
+        data.mark_failed(db, {"live-1", "a" * 32})  # only a game still playing is marked
+    with sessions.begin() as db:
+        live, ended = get_row(db, GameRecord, "live-1"), get_row(db, GameRecord, "a" * 32)
+        assert live is not None and (live.status, live.end_reason) == (GameStatus.INTERRUPTED, EndReason.STORAGE_ERROR)
+        assert ended is not None and (ended.status, ended.end_reason) == ("over", "crashed")

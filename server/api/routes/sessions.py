@@ -7,12 +7,12 @@ import time
 import unicodedata
 import uuid
 from collections import defaultdict, deque
-from typing import Literal
 
 from fastapi import APIRouter, Request
 from pydantic import BaseModel, Field, field_validator
 
 from demoshape.server.api.deps import DbDep, HubDep, SettingsDep
+from demoshape.server.api.types import Source
 from demoshape.server.errors import ApiError, responses
 from demoshape.server.play import SessionInfo, hash_token
 from demoshape.storage import data
@@ -27,7 +27,7 @@ class SessionIn(BaseModel):
         pattern=r"^[^\x00-\x1f\x7f-\x9f]*$",
         description="The name the player typed (no control characters)",
     )
-    source: Literal["human", "bot"] = Field("human", description="bot for the scripted demonstrator")
+    source: Source = Field("human", description="bot for the scripted demonstrator")
 
     @field_validator("player")
     @classmethod
