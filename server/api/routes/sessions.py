@@ -7,12 +7,12 @@ import time
 import unicodedata
 import uuid
 from collections import defaultdict, deque
-from typing import Literal
 
 from fastapi import APIRouter, Request
 from pydantic import BaseModel, Field, field_validator
 
 from demoshape.server.api.deps import DbDep, HubDep, SettingsDep
+from demoshape.server.api.types import Source
 from demoshape.server.errors import ApiError, responses
 from demoshape.server.play import SessionInfo, hash_token
 from demoshape.storage import data
@@ -27,7 +27,7 @@ class SessionIn(BaseModel):
         pattern=r"^[^\x00-\x1f\x7f-\x9f]*$",
         description="The name the player typed (no control characters)",
     )
-    source: Literal["human", "bot"] = Field("human", description="bot for the scripted demonstrator")
+    source: Source = Field("human", description="bot for the scripted demonstrator")
 
     @field_validator("player")
     @classmethod
@@ -80,17 +80,11 @@ def create_session(body: SessionIn, request: Request, db: DbDep, hub: HubDep, se
     token = secrets.token_urlsafe(32)
     session_id = uuid.uuid4().hex
     h = hash_token(token)
-    with db.begin():
-        row = data.create_session(
-            db,
-            session_id=session_id,
-            player_name=name,
-            source=body.source,
-            token_hash=h,
-            client_address=address,
-        )
-        player_id = row.player_id
-    hub.remember(SessionInfo(id=session_id, player_id=player_id, player=name, source=body.source, token_hash=h))
+    row = data.create_session(
+        db, session_id=session_id, player_name=name, source=body.source, token_hash=h, client_address=address
+    )
+    # the token is known only to this response, which is sent after the commit: nothing can use it sooner
+    hub.remember(SessionInfo(id=session_id, player_id=row.player_id, player=name, source=body.source, token_hash=h))
     return SessionOut(
         session_id=session_id,
         token=token,
