@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from datetime import datetime
-from typing import Any
+from typing import Any, TypeVar
 
 from sqlalchemy import Select, delete, func, select
 from sqlalchemy.orm import Session
@@ -13,7 +13,9 @@ from sqlalchemy.orm import Session
 from demoshape.core.demos_format import Demonstration
 from demoshape.core.flappy import TRAJECTORY_FIELDS, Physics
 from demoshape.storage.data.codec import arrays_of, episode_id, pack, split_episode_id
+from demoshape.storage.db import rows_changed
 from demoshape.storage.models import EndReason, EpisodeRecord, GameRecord, GameStatus, Player, utcnow
+
 
 @dataclass(frozen=True)
 class DemoFilter:
@@ -26,7 +28,11 @@ class DemoFilter:
     game_id: str | None = None
 
 
-def _filtered(stmt: Select[Any], f: DemoFilter) -> Select[Any]:
+_Select = TypeVar("_Select", bound="Select[*tuple[Any, ...]]")
+"""Any SELECT: the demonstration filter keeps the statement's own row type."""
+
+
+def _filtered(stmt: _Select, f: DemoFilter) -> _Select:
     stmt = stmt.join(GameRecord, EpisodeRecord.game_id == GameRecord.id).join(Player, GameRecord.player_id == Player.id)
     if f.player is not None:
         stmt = stmt.where(Player.name == f.player)
@@ -83,8 +89,8 @@ def get_demonstration(db: Session, game_id: str, index: int) -> tuple[EpisodeRec
 
 
 def delete_demonstration(db: Session, game_id: str, index: int) -> bool:
-    result = db.execute(delete(EpisodeRecord).where(EpisodeRecord.game_id == game_id, EpisodeRecord.index == index))
-    return bool(result.rowcount)  # type: ignore[attr-defined]
+    deleted = delete(EpisodeRecord).where(EpisodeRecord.game_id == game_id, EpisodeRecord.index == index)
+    return bool(rows_changed(db, deleted))
 
 
 def to_demonstration(e: EpisodeRecord, g: GameRecord, player: str) -> Demonstration:

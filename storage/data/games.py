@@ -4,14 +4,20 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, cast
 
-from sqlalchemy import bindparam, insert, select, update
+from sqlalchemy import Table, bindparam, insert, select, update
 from sqlalchemy.orm import Session
 
 from demoshape.core.flappy import TRAJECTORY_FIELDS, Episode
 from demoshape.storage.data.codec import episode_id, pack
-from demoshape.storage.models import EndReason, EpisodeRecord, GameRecord, GameStatus, Player, PlaySession, utcnow
+from demoshape.storage.db import rows_changed
+from demoshape.storage.models import Base, EndReason, EpisodeRecord, GameRecord, GameStatus, Player, PlaySession, utcnow
+
+
+def _table(model: type[Base]) -> Table:
+    """The model's Table for Core statements: ``__table__`` is typed as a FromClause, which insert() refuses."""
+    return cast(Table, model.__table__)
 
 
 def create_session(
@@ -64,12 +70,14 @@ class FinishedEpisode:
     n_ticks: int
     status: str | None = None
     end_reason: str | None = None
+
+
 def write_batch(db: Session, games: Sequence[NewGame], episodes: Sequence[FinishedEpisode]) -> None:
     """What the live server wrote since the last batch, as a few executemany statements."""
     now = utcnow()
     if games:
         db.execute(
-            insert(GameRecord.__table__),
+            insert(_table(GameRecord)),
             [
                 {
                     "id": g.game_id,
@@ -106,11 +114,11 @@ def write_batch(db: Session, games: Sequence[NewGame], episodes: Sequence[Finish
         for name in TRAJECTORY_FIELDS:
             row[name] = pack(name, getattr(e, name))
         rows.append(row)
-    db.execute(insert(EpisodeRecord.__table__), rows)
+    db.execute(insert(_table(EpisodeRecord)), rows)
     latest: dict[str, FinishedEpisode] = {}
     for f in episodes:
         latest[f.game_id] = f
-    table = GameRecord.__table__
+    table = _table(GameRecord)
     going = [{"gid": f.game_id, "flaps": f.flap_ticks, "n": f.n_ticks} for f in latest.values() if not f.status]
     ended = [
         {"gid": f.game_id, "flaps": f.flap_ticks, "n": f.n_ticks, "st": f.status, "why": f.end_reason, "at": now}
@@ -141,12 +149,12 @@ def write_batch(db: Session, games: Sequence[NewGame], episodes: Sequence[Finish
 
 def mark_interrupted(db: Session) -> int:
     """Games left ``playing`` by a server that died: their episode in flight is lost, the rest is intact."""
-    result = db.execute(
+    return rows_changed(
+        db,
         update(GameRecord)
         .where(GameRecord.status == GameStatus.PLAYING)
-        .values(status=GameStatus.INTERRUPTED, end_reason=EndReason.SERVER_STOPPED, ended_at=utcnow())
+        .values(status=GameStatus.INTERRUPTED, end_reason=EndReason.SERVER_STOPPED, ended_at=utcnow()),
     )
-    return int(result.rowcount or 0)  # type: ignore[attr-defined]
 
 
 def mark_failed(db: Session, game_ids: Iterable[str]) -> None:
@@ -170,7 +178,9 @@ def iter_games(db: Session, batch: int = 200) -> Iterator[GameRecord]:
 
 def games_of_player(db: Session, player: str) -> list[GameRecord]:
     """Every game of the players with this name (a soak run's games: its bots share one name)."""
-    return list(db.scalars(select(GameRecord).join(Player, GameRecord.player_id == Player.id).where(Player.name == player)))
+    return list(
+        db.scalars(select(GameRecord).join(Player, GameRecord.player_id == Player.id).where(Player.name == player))
+    )
 
 
 def episodes_of_player(db: Session, player: str) -> dict[str, bool]:

@@ -10,6 +10,7 @@ from sqlalchemy.orm import Session
 
 from demoshape.storage.models import EpisodeRecord, GameRecord, Player, PlaySession
 
+
 def stats(db: Session) -> dict[str, Any]:
     episodes = int(db.scalar(select(func.count(EpisodeRecord.id))) or 0)
     successes = int(db.scalar(select(func.count(EpisodeRecord.id)).where(EpisodeRecord.success)) or 0)

@@ -29,7 +29,7 @@ def test_the_load_bot_flaps_when_the_demonstrator_would(game_seed: int, bot_seed
     physics = Physics(tick_rate=tick_rate)
     bot = Bot("ws://unused", Tally(), bot_seed, deadline=1e18, steady=1e18)
     wire = Wire()
-    bot.sock = wire  # type: ignore[assignment]
+    bot.sock = wire  # type: ignore[assignment]  # a stand-in socket that records what the bot sends
     bot.on_text(protocol.hello_frame("s", "p", tick_rate, physics.to_dict(), [], 1024, 60).encode())
     game = Game(game_seed, physics)
     bot.on_text(protocol.game_frame("g", game_seed, physics.to_dict(), tick_rate, [], 0, 0.0, 100.0, 0.0).encode())

@@ -153,7 +153,7 @@ def export_npz(db: DbDep, f: FilterDep) -> Response:
     demos = list(data.iter_demonstrations(db, f))
     offsets = np.zeros(len(demos) + 1, dtype=np.int64)
     offsets[1:] = np.cumsum([d.length for d in demos])
-    arrays: dict[str, np.ndarray] = {"offsets": offsets}
+    arrays: dict[str, Any] = {"offsets": offsets}  # savez_compressed(**arrays) is typed for its keyword flags
     for name in TRAJECTORY_FIELDS:
         dtype = np.int64 if name in data.INT_FIELDS else np.float64
         parts = [d.arrays[name] for d in demos]
