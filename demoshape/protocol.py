@@ -11,6 +11,7 @@ This module is a layer of its own (stdlib + orjson): it knows frames, not games,
 
 from __future__ import annotations
 
+from enum import StrEnum
 from typing import Any
 
 import orjson
@@ -22,8 +23,21 @@ CLIENT_TYPES = ("start", "flap", "pause", "resume", "end", "ping")
 SERVER_TYPES = ("hello", "game", "state", "stored", "over", "paused", "resumed", "pong", "error")
 """What the server sends (``docs/protocol.md``, "Server -> client messages")."""
 
-OVER_REASONS = ("crashed", "ended", "tick_limit", "pause_timeout", "disconnected", "server_stopped", "storage_error")
-"""The ``reason`` of an ``over``."""
+
+class OverReason(StrEnum):
+    """The ``reason`` of an ``over`` (and of a stored game's ``end_reason``)."""
+
+    CRASHED = "crashed"
+    ENDED = "ended"
+    """The player sent ``end``."""
+    TICK_LIMIT = "tick_limit"
+    PAUSE_TIMEOUT = "pause_timeout"
+    DISCONNECTED = "disconnected"
+    SERVER_STOPPED = "server_stopped"
+    STORAGE_ERROR = "storage_error"
+
+
+OVER_REASONS = tuple(OverReason)
 
 # --- error codes (``{"type":"error","error":{"code":...}}``) -------------------------------------------------
 

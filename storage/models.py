@@ -51,10 +51,14 @@ class GameStatus(StrEnum):
 
 
 class EndReason(StrEnum):
-    """``games.end_reason``: why a game ended (also the ``reason`` of the protocol's ``over`` frame)."""
+    """``games.end_reason``: the ``reason`` of the protocol's ``over`` frame (``demoshape.protocol.OverReason``,
+    which storage does not import; a test keeps the two equal), or ``imported``."""
 
     CRASHED = "crashed"
     ENDED = "ended"
+    TICK_LIMIT = "tick_limit"
+    PAUSE_TIMEOUT = "pause_timeout"
+    DISCONNECTED = "disconnected"
     SERVER_STOPPED = "server_stopped"
     STORAGE_ERROR = "storage_error"
     IMPORTED = "imported"

@@ -28,9 +28,11 @@ from sqlalchemy.orm import Session, sessionmaker
 from demoshape import protocol
 from demoshape.core.analysis import source_agent_space
 from demoshape.core.flappy import Episode, Game, Physics
+from demoshape.protocol import OverReason
 from demoshape.server.settings import Settings
 from demoshape.server.writer import Writer
 from demoshape.storage import data
+from demoshape.storage.models import GameStatus
 
 log = logging.getLogger("demoshape.play")
 
@@ -126,7 +128,7 @@ class Hub:
 
     async def stop(self) -> None:
         for lg in list(self.games.values()):
-            self.end_game(lg, "server_stopped")
+            self.end_game(lg, OverReason.SERVER_STOPPED)
         self._flush_acks_nowait()
         for conn in list(self.connections):
             with contextlib.suppress(Exception):
@@ -158,7 +160,7 @@ class Hub:
         return info
 
     def _lookup(self, h: str) -> SessionInfo | None:
-        with self.sessions() as db:
+        with self.sessions.begin() as db:
             row = data.session_by_token_hash(db, h)
             if row is None:
                 return None
@@ -211,7 +213,7 @@ class Hub:
                 e = res.finished
                 ep = (e.index, e.success)
                 if res.game_over:
-                    self._store(lg, e, status="over", reason="crashed")
+                    self._store(lg, e, status=GameStatus.OVER, reason=OverReason.CRASHED)
                 else:
                     self._store(lg, e)
                     k = g.tube + TUBES_AHEAD - 1
@@ -219,9 +221,9 @@ class Hub:
             m = g.course.window_middle(g.tube)
             out.append((lg.conn, state_frame(s.t, s.x, s.y, s.v, g.tube, m, flap, ep, tube, res.game_over)))
             if res.game_over:
-                out.append((lg.conn, self.over(lg, "crashed")))
+                out.append((lg.conn, self.over(lg, OverReason.CRASHED)))
             elif s.t >= max_ticks:
-                out.append((lg.conn, self.end_game(lg, "tick_limit")))
+                out.append((lg.conn, self.end_game(lg, OverReason.TICK_LIMIT)))
         for conn, text in out:
             await conn.send(text)
 
@@ -253,7 +255,7 @@ class Hub:
                 )
             )
             if lg is not None:
-                await conn.send(self.over(lg, "storage_error"))
+                await conn.send(self.over(lg, OverReason.STORAGE_ERROR))
 
     def _flush_acks_nowait(self) -> None:
         self._acks.clear()
@@ -262,7 +264,7 @@ class Hub:
         now = time.monotonic()
         for lg in list(self.games.values()):
             if lg.paused and now - lg.paused_at > self.settings.pause_timeout:
-                text = self.end_game(lg, "pause_timeout")
+                text = self.end_game(lg, OverReason.PAUSE_TIMEOUT)
                 asyncio.get_running_loop().create_task(lg.conn.send(text))
 
     # --- games -----------------------------------------------------------------------------------
@@ -324,5 +326,5 @@ class Hub:
         """Ends a game from outside: the episode in flight is stored as incomplete and unsuccessful."""
         e = lg.game.abandon()
         if e is not None:
-            self._store(lg, e, status="ended", reason=reason)
+            self._store(lg, e, status=GameStatus.ENDED, reason=reason)
         return self.over(lg, reason)

@@ -8,6 +8,7 @@ from __future__ import annotations
 import time
 
 from demoshape import protocol
+from demoshape.protocol import OverReason
 from demoshape.server.play.hub import Connection, Hub
 
 _TYPES = ", ".join(protocol.CLIENT_TYPES)
@@ -38,7 +39,7 @@ def handle(hub: Hub, conn: Connection, raw: str | bytes) -> str | None:
         if lg is None:
             return protocol.error_frame(protocol.NO_GAME, f"{kind} needs a game in progress")
         if kind == "end":
-            return hub.end_game(lg, "ended")
+            return hub.end_game(lg, OverReason.ENDED)
         lg.paused = kind == "pause"
         lg.paused_at = time.monotonic()
         lg.want_flap = False

@@ -14,6 +14,7 @@ from fastapi import APIRouter, WebSocket
 from starlette.websockets import WebSocketState
 
 from demoshape import protocol
+from demoshape.protocol import OverReason
 from demoshape.server.play.hub import Connection, Hub
 from demoshape.server.play.messages import handle
 
@@ -89,7 +90,7 @@ async def serve_socket(hub: Hub, ws: WebSocket) -> None:
         conn.closed = True
         hub.connections.discard(conn)
         if conn.game is not None:
-            hub.end_game(conn.game, "disconnected")
+            hub.end_game(conn.game, OverReason.DISCONNECTED)
 
 
 async def _read_loop(hub: Hub, conn: Connection, rate: float) -> None:

@@ -157,3 +157,10 @@ def test_the_module_says_what_docs_protocol_md_says() -> None:
     over = DOC.split("`reason`:", 1)[1].split("\n")[0]
     assert [c for c in _codes(over) if c in p.OVER_REASONS] == list(p.OVER_REASONS)
     assert all(f"`{r}`" in over for r in p.OVER_REASONS)
+
+
+def test_a_stored_end_reason_is_an_over_reason_or_imported() -> None:
+    """Storage does not import the protocol, so its enum repeats the reasons: this keeps the two equal."""
+    from demoshape.storage.models import EndReason
+
+    assert {r.value for r in EndReason} == {r.value for r in p.OverReason} | {"imported"}
