@@ -37,32 +37,21 @@ from demoshape.tools.loadbots import Tally, run_load
 
 def reconcile(database: str, player: str, good: Tally, bad: Tally) -> dict[str, Any]:
     """Client-side episode ids against the database, and a bit-exact replay of every game of the run."""
-    from sqlalchemy import select
-
     from demoshape.storage import data
     from demoshape.storage.db import make_engine, make_sessionmaker
-    from demoshape.storage.models import EpisodeRecord, GameRecord, Player
     from demoshape.tools.verify import check_game
 
     engine = make_engine(database)
     try:
-        with make_sessionmaker(engine)() as db:
-            rows = db.execute(
-                select(EpisodeRecord.game_id, EpisodeRecord.index, EpisodeRecord.complete)
-                .join(GameRecord, EpisodeRecord.game_id == GameRecord.id)
-                .join(Player, GameRecord.player_id == Player.id)
-                .where(Player.name == player)
-            ).all()
-            games = db.scalars(
-                select(GameRecord).join(Player, GameRecord.player_id == Player.id).where(Player.name == player)
-            ).all()
+        with make_sessionmaker(engine).begin() as db:
+            stored = data.episodes_of_player(db, player)
+            games = data.games_of_player(db, player)
             checks = [check_game(g) for g in games]
             statuses: dict[str, int] = {}
             for g in games:
                 statuses[g.status] = statuses.get(g.status, 0) + 1
     finally:
         engine.dispose()
-    stored = {data.episode_id(g, i): complete for g, i, complete in rows}
     finished = good.finished | bad.finished
     lost = sorted(finished - set(stored))
     extra = set(stored) - finished
