@@ -8,56 +8,36 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from demoshape.core.transfer import KINDS
+from demoshape.cli import setting_flags
+from demoshape.core.analysis import AnalysisSettings
+from demoshape.core.experiment import LearningSettings
+from demoshape.core.settings_spec import specs
+from demoshape.core.study import StudyConfig
+from demoshape.core.transfer import CONDITION_KINDS, ValueScale
 
-
-def _ints(text: str) -> tuple[int, ...]:
-    try:
-        return tuple(int(x) for x in text.split(",") if x.strip())
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected comma-separated integers, got {text!r}") from None
-
-
-def _floats(text: str) -> tuple[float, ...]:
-    try:
-        return tuple(float(x) for x in text.split(",") if x.strip())
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected comma-separated numbers, got {text!r}") from None
-
-
-def _kinds(text: str) -> tuple[str, ...]:
-    kinds = tuple(x.strip() for x in text.split(",") if x.strip())
-    bad = [k for k in kinds if k not in KINDS]
-    if bad:
-        raise argparse.ArgumentTypeError(f"unknown conditions {bad}; expected some of {', '.join(KINDS)}")
-    return kinds
+KIND_HELP = "Comma-separated, some of: " + " ".join(f"{k.name}: {k.description}" for k in CONDITION_KINDS)
 
 
 def add_commands(sub: argparse._SubParsersAction[Any]) -> None:
-    """Adds ``reproduce`` and ``analyze``."""
+    """Adds ``reproduce`` and ``analyze``; their settings' flags are generated from the domain's dataclasses."""
     p = sub.add_parser("reproduce", help="run the paper's experiment and write results.json and report.html")
-    p.add_argument("--maze", default="fig3", help="shipped layout name or layout file (default fig3)")
-    p.add_argument("--runs", type=int, default=40)
-    p.add_argument("--episodes", type=int, default=100)
-    p.add_argument("--demos", type=_ints, default=(5, 20, 100), help="Fig. 6 demonstration counts")
-    p.add_argument("--radii", type=_floats, default=(0.0, 2.0, 5.0, 10.0), help="Fig. 7 counting radii")
-    p.add_argument("--conditions", type=_kinds, default=KINDS, help=f"some of {','.join(KINDS)}")
+    setting_flags.add_all(p, StudyConfig, ("maze",))
+    setting_flags.add_all(p, LearningSettings, ("runs", "episodes"))
+    setting_flags.add_all(p, StudyConfig, ("demos", "radii", "conditions"), conditions=KIND_HELP)
     p.add_argument("--demos-file", help="demonstrations (JSON Lines); default: the scripted demonstrator")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--alpha", type=float, default=0.1)
-    p.add_argument("--gamma", type=float, default=0.99)
-    p.add_argument("--epsilon", type=float, default=0.05)
-    p.add_argument("--scale", type=float, default=1.0, help="height of V's range over the maze (default 1)")
-    p.add_argument("--offset", type=float, default=0.0, help="V's lowest value over the maze (default 0)")
-    p.add_argument("--beacon-seed", type=int, default=0, help="places the source task's random beacons")
+    setting_flags.add_all(
+        p, LearningSettings, ("seed", "alpha", "gamma", "epsilon"), seed="It also seeds the demonstrator's games."
+    )
+    setting_flags.add_all(p, ValueScale, ("scale", "offset"))
+    setting_flags.add_all(p, StudyConfig, ("beacon_seed",))
     p.add_argument("--out", required=True, help="output folder")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(run=_reproduce)
 
     a = sub.add_parser("analyze", help="visit counts and L of a demonstrations file")
     a.add_argument("--demos-file", required=True)
-    a.add_argument("--radius", type=float, required=True)
-    a.add_argument("--beacon-seed", type=int, default=0)
+    setting_flags.add(a, setting_flags.item(specs(AnalysisSettings)["radii"], "radius"), required=True)
+    setting_flags.add_all(a, AnalysisSettings, ("beacon_seed",))
     a.add_argument("--out", required=True)
     a.set_defaults(run=_analyze)
 
@@ -69,29 +49,16 @@ def _fail(message: str) -> int:
 
 def _reproduce(args: argparse.Namespace) -> int:
     from demoshape.core import demos_format, maze
-    from demoshape.core.experiment import LearningSettings
-    from demoshape.core.study import StudyConfig, results_document, run_study
-    from demoshape.core.transfer import ValueScale
+    from demoshape.core.study import results_document, run_study
     from demoshape.presentation import report
 
     try:
         maze.load(args.maze)
         demos = demos_format.read(args.demos_file) if args.demos_file else None
         config = StudyConfig(
-            maze=args.maze,
-            demos=args.demos,
-            radii=args.radii,
-            conditions=args.conditions,
-            learning=LearningSettings(
-                runs=args.runs,
-                episodes=args.episodes,
-                alpha=args.alpha,
-                gamma=args.gamma,
-                epsilon=args.epsilon,
-                seed=args.seed,
-            ),
-            value_scale=ValueScale(scale=args.scale, offset=args.offset),
-            beacon_seed=args.beacon_seed,
+            **setting_flags.values(args, StudyConfig),
+            learning=LearningSettings(**setting_flags.values(args, LearningSettings)),
+            value_scale=ValueScale(**setting_flags.values(args, ValueScale)),
             demo_seed=args.seed,
         )
     except (OSError, ValueError) as exc:

@@ -15,6 +15,7 @@ import numpy as np
 
 from demoshape.core import qlearning
 from demoshape.core.maze import Maze
+from demoshape.core.settings_spec import Bounds, check, setting
 from demoshape.core.transfer import start_for
 
 Progress = Callable[[int, int], None]
@@ -23,22 +24,25 @@ Progress = Callable[[int, int], None]
 
 @dataclass(frozen=True)
 class LearningSettings:
-    runs: int = 40
+    runs: int = setting(40, ge=1, server=Bounds(le=1000))
     """Independent runs per condition."""
-    episodes: int = 100
+    episodes: int = setting(100, ge=1, server=Bounds(le=1_000_000))
     """Episodes per run."""
-    alpha: float = 0.1
+    alpha: float = setting(0.1, gt=0, le=1)
     """Learning rate of eq. 1."""
-    gamma: float = 0.99
+    gamma: float = setting(0.99, ge=0, le=1)
     """Discount factor."""
-    epsilon: float = 0.05
+    epsilon: float = setting(0.05, ge=0, le=1)
     """Probability of a random action."""
-    max_steps: int = 5_000_000
+    max_steps: int = setting(5_000_000, ge=1, server=Bounds(le=50_000_000))
     """Agent steps after which an episode is cut (counted in ``truncated``)."""
-    seed: int = 0
+    seed: int = setting(0, ge=0, server=Bounds(le=2**31))
     """Seed of the runs' generators."""
-    block: int = 10
+    block: int = setting(10, ge=1)
     """Episodes per kernel call: progress granularity only."""
+
+    def __post_init__(self) -> None:
+        check(self)
 
     def to_dict(self) -> dict[str, float | int]:
         return asdict(self)

@@ -17,7 +17,7 @@ import numpy as np
 
 from demoshape.core import maze as maze_mod
 from demoshape.core import statistics
-from demoshape.core.analysis import Analysis, analyze, analyze_rl, successful
+from demoshape.core.analysis import Analysis, AnalysisSettings, analyze, analyze_rl, successful
 from demoshape.core.demonstrator import Skill, play
 from demoshape.core.demos_format import Demonstration, from_game
 from demoshape.core.experiment import (
@@ -33,6 +33,7 @@ from demoshape.core.experiment import (
 )
 from demoshape.core.flappy import Physics
 from demoshape.core.maze import Maze
+from demoshape.core.settings_spec import Bounds, check, like, setting
 from demoshape.core.transfer import KINDS, ValueScale, maze_values
 
 StudyProgress = Callable[[str, int, int], None]
@@ -54,37 +55,30 @@ def local_executor(todo: list[RunBlock], progress: Progress) -> list[BlockResult
 
 @dataclass(frozen=True)
 class StudyConfig:
-    maze: str = "fig3"
+    maze: str = setting("fig3")
     """A shipped layout name or a layout file (or, with ``layout``, just the maze's name)."""
-    layout: str = ""
+    layout: str = setting("")
     """An ASCII layout given as text (an uploaded maze); empty: load ``maze``."""
-    demos: tuple[int, ...] = (5, 20, 100)
+    demos: tuple[int, ...] = setting((5, 20, 100), ge=1, server=Bounds(le=1_000_000), min_items=1, server_max_items=20)
     """Numbers of successful demonstrations compared in Fig. 6."""
-    radii: tuple[float, ...] = (0.0, 2.0, 5.0, 10.0)
+    radii: tuple[float, ...] = like(AnalysisSettings, "radii")
     """Counting radii compared in Fig. 7."""
-    conditions: tuple[str, ...] = KINDS
+    conditions: tuple[str, ...] = setting(KINDS, choices=KINDS, min_items=1, server_max_items=len(KINDS))
     """Condition kinds to run."""
-    fig6_radius: float = 2.0
+    fig6_radius: float = setting(2.0, ge=0, server=Bounds(le=50))
     """Counting radius of the Fig. 6 sweep (and of shaping and flat)."""
-    fig7_demos: int = 0
+    fig7_demos: int = setting(0, ge=0)
     """Demonstrations of the Fig. 7 sweep; 0 means the largest of ``demos``."""
     learning: LearningSettings = field(default_factory=LearningSettings)
     value_scale: ValueScale = field(default_factory=ValueScale)
-    beacon_seed: int = 0
-    """Places the source task's four random beacons."""
-    demo_seed: int = 0
+    beacon_seed: int = like(AnalysisSettings, "beacon_seed")
+    demo_seed: int = setting(0, ge=0)
     """Seeds the demonstrator's games when no demonstrations are given."""
-    source_rl_ticks: int = 10_000_000
+    source_rl_ticks: int = setting(10_000_000, ge=1)
     """Ticks of Q-learning in the source task for ``rl-value``."""
 
     def __post_init__(self) -> None:
-        unknown = set(self.conditions) - set(KINDS)
-        if unknown:
-            raise ValueError(f"unknown conditions {sorted(unknown)}; expected some of {list(KINDS)}")
-        if not self.demos or min(self.demos) < 1:
-            raise ValueError("demos must be positive numbers of demonstrations")
-        if not self.radii or min(self.radii) < 0:
-            raise ValueError("radii must be numbers >= 0")
+        check(self)
 
     @property
     def sweep_demos(self) -> int:

@@ -5,16 +5,8 @@
 rescaling "more demonstrations" would only mean "more optimism". A negative L slope stays negative: the cells
 L ranks highest get ``offset + scale``.
 
-Conditions (each gives an initial Q and an optional shaping potential):
-
-=============  =====================================================================================
-``none``       Q = 0: no transfer.
-``init``       Q(s, a) = r(s, a) + gamma V(s') (eq. 13), V from L fitted to visit counts.
-``shaping``    Q = 0 and F = gamma phi(s') - phi(s) (eqs. 2-3) with phi = V.
-``rl-value``   as ``init``, with L fitted to the state values of Q-learning in the source task (Fig. 7).
-``reward-only`` eq. 13 with V = 0: only the immediate rewards are known (a control).
-``flat``       eq. 13 with V constant at V's mean over the open cells: the level without the shape (a control).
-=============  =====================================================================================
+Each condition gives an initial Q and an optional shaping potential; :data:`CONDITION_KINDS` says what each
+kind does (the CLI, the API and the dashboards list the kinds from it).
 """
 
 from __future__ import annotations
@@ -24,20 +16,53 @@ from dataclasses import dataclass
 import numpy as np
 
 from demoshape.core.maze import Maze
+from demoshape.core.settings_spec import Bounds, check, setting
 from demoshape.core.value_model import LinearValueModel
 
-KINDS = ("none", "init", "shaping", "rl-value", "reward-only", "flat")
-NEEDS_MODEL = ("init", "shaping", "rl-value", "flat")
+
+@dataclass(frozen=True)
+class ConditionKind:
+    name: str
+    description: str
+    """One line: what Q-learning starts with under this kind."""
+    needs_model: bool
+    """V comes from a fitted L."""
+    needs_demonstrations: bool
+    """That L is fitted to the demonstrations' visit counts."""
+
+
+CONDITION_KINDS = (
+    ConditionKind("none", "Q = 0: no transfer.", False, False),
+    ConditionKind("init", "Q(s, a) = r(s, a) + gamma V(s') (eq. 13), V from L fitted to visit counts.", True, True),
+    ConditionKind("shaping", "Q = 0 and F = gamma phi(s') - phi(s) (eqs. 2-3) with phi = V.", True, True),
+    ConditionKind(
+        "rl-value", "as init, with L fitted to the state values of Q-learning in the source task (Fig. 7).", True, False
+    ),
+    ConditionKind("reward-only", "eq. 13 with V = 0: only the immediate rewards are known (a control).", False, False),
+    ConditionKind(
+        "flat",
+        "eq. 13 with V constant at V's mean over the open cells: the level without the shape (a control).",
+        True,
+        True,
+    ),
+)
+"""The registry of condition kinds, in the order studies run and list them."""
+KINDS = tuple(k.name for k in CONDITION_KINDS)
+NEEDS_MODEL = tuple(k.name for k in CONDITION_KINDS if k.needs_model)
+NEEDS_DEMONSTRATIONS = tuple(k.name for k in CONDITION_KINDS if k.needs_demonstrations)
 
 
 @dataclass(frozen=True)
 class ValueScale:
-    scale: float = 1.0
+    scale: float = setting(1.0, server=Bounds(ge=-1e6, le=1e6))
     """Height of V's range over the open cells, in the maze's reward units. One step's reward is enough to
     order untried actions consistently; a range of 100 or more makes V optimistic and the summed return
     worse on every shipped layout (see the README's scale figures)."""
-    offset: float = 0.0
+    offset: float = setting(0.0, server=Bounds(ge=-1e6, le=1e6))
     """V's lowest value over the open cells."""
+
+    def __post_init__(self) -> None:
+        check(self)
 
 
 def maze_values(maze: Maze, model: LinearValueModel, value_scale: ValueScale) -> np.ndarray:
