@@ -1,0 +1,104 @@
+"""Analyses as jobs: submit (202 + the job), list, fetch. Researchers only.
+
+A submission records exactly what it will use - the matching demonstrations' ids, every setting - in the job's
+params, so a result can be traced back and rerun.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Any
+
+from fastapi import APIRouter, Query
+from fastapi.responses import JSONResponse
+
+from demoshape.server.api.deps import DbDep, Researcher
+from demoshape.server.api.job_documents import analysis_document, job_document
+from demoshape.server.api.job_requests import (
+    MAX_ID,
+    Id,
+    IdempotencyKey,
+    existing,
+    found,
+    request_hash,
+    submission_responses,
+)
+from demoshape.server.api.job_schemas import AnalysisIn, AnalysisList, AnalysisOut, JobOut
+from demoshape.server.api.routes.demonstrations import MAX_INT
+from demoshape.server.errors import ApiError, responses
+from demoshape.server.jobs import work
+from demoshape.storage import data, jobs
+
+router = APIRouter(tags=["jobs"], dependencies=[Researcher])
+
+
+@router.post(
+    "/analyses",
+    status_code=202,
+    response_model=JobOut,
+    responses=submission_responses(400, 401, 403, 409, 422),
+    summary="Count visits and fit L for some demonstrations, as a job",
+)
+def submit_analysis(body: AnalysisIn, db: DbDep, idempotency_key: IdempotencyKey = None) -> Any:
+    digest = request_hash("analysis", body)
+    again = existing(db, idempotency_key, digest)
+    if again is not None:
+        return again
+    f = body.filter
+    ids = data.episode_ids_matching(
+        db,
+        data.DemoFilter(
+            player=f.player, success=f.success, source=f.source, since=f.since, until=f.until, min_length=f.min_length
+        ),
+    )
+    if not ids:
+        raise ApiError(422, "no_demonstrations", "the filter selects no demonstrations")
+    params = {
+        "filter": f.model_dump(mode="json"),
+        "radii": body.radii,
+        "beacon_seed": body.beacon_seed,
+        "episode_ids": ids,
+        "request_hash": digest,
+    }
+    job_id = jobs.new_id()
+    analysis = jobs.create_analysis(db, name=body.name or f"{len(ids)} demonstrations", params=params, job_id=None)
+    params["target_id"] = analysis.id
+    job = jobs.create_job(
+        db,
+        kind="analysis",
+        params=params,
+        total=work.analysis_units(params),
+        idempotency_key=idempotency_key,
+        job_id=job_id,
+    )
+    analysis.job_id = job.id
+    db.commit()
+    return JSONResponse(job_document(job), 202)
+
+
+@router.get(
+    "/analyses",
+    response_model=AnalysisList,
+    response_model_exclude_unset=True,
+    responses=responses(401, 403),
+    summary="Analyses, newest first",
+)
+def list_analyses(
+    db: DbDep, limit: Annotated[int, Query(ge=1, le=500)] = 50, offset: Annotated[int, Query(ge=0, le=MAX_INT)] = 0
+) -> Any:
+    total, rows = jobs.list_analyses(db, limit, offset)
+    return {
+        "total": total,
+        "items": [analysis_document(r, jobs.get_job(db, r.job_id) if r.job_id else None, False) for r in rows],
+    }
+
+
+@router.get(
+    "/analyses/{analysis_id}",
+    response_model=AnalysisOut,
+    response_model_exclude_unset=True,
+    responses=responses(401, 403, 404),
+    summary="An analysis: its demonstrations, counts, beacons, L and R^2",
+)
+def get_analysis(analysis_id: Id, db: DbDep) -> Any:
+    row = found(jobs.get_analysis(db, analysis_id) if len(analysis_id) <= MAX_ID else None, "analysis", analysis_id)
+    return analysis_document(row, jobs.get_job(db, row.job_id) if row.job_id else None, True)

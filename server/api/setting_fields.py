@@ -1,0 +1,47 @@
+"""Request-model fields generated from the domain's settings (:mod:`demoshape.core.settings_spec`).
+
+A field has the setting's type (tuples become JSON arrays), default, help and bounds: the domain's plus the
+server's limits on one request. So ``/openapi.json`` shows the same defaults and bounds as the CLI and the
+dataclasses, and the dashboards read their form defaults from it.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal
+
+from pydantic import Field
+
+from demoshape.core.settings_spec import Spec
+
+ENUM_DESCRIPTIONS = "x-enum-descriptions"
+"""Schema keyword (as openapi-generator reads it) with one description per ``enum`` value, in order."""
+
+
+def choice_type(values: tuple[str, ...], descriptions: tuple[str, ...] | None = None) -> Any:
+    """A Literal of ``values``; with ``descriptions``, its schema carries them under :data:`ENUM_DESCRIPTIONS`."""
+    kind: Any = Literal.__getitem__(values)
+    if descriptions is None:
+        return kind
+    return Annotated[kind, Field(json_schema_extra={ENUM_DESCRIPTIONS: list(descriptions)})]
+
+
+def field(spec: Spec, *, optional: bool = False, description: str | None = None, item: Any = None) -> tuple[Any, Any]:
+    """``(annotation, FieldInfo)`` for ``pydantic.create_model``.
+
+    ``optional``: the default is null, meaning the server derives the value (e.g. from an analysis).
+    ``item``: the type of one value, when it is not the spec's own (a Literal with descriptions)."""
+    bounds = spec.server_bounds.as_dict()
+    one = item if item is not None else choice_type(spec.choices) if spec.choices else spec.item_type
+    if spec.is_tuple:
+        annotation: Any = list[Annotated[one, Field(**bounds)]] if bounds else list[one]
+        limits: dict[str, Any] = {"min_length": spec.min_items, "max_length": spec.server_max_items}
+        default: Any = list(spec.default)
+    else:
+        annotation, limits, default = one, bounds, spec.default
+    if optional:
+        annotation, default = annotation | None, None
+    return annotation, Field(default, description=description or help_text(spec), **limits)
+
+
+def help_text(spec: Spec) -> str:
+    return spec.help.replace("``", "`")
