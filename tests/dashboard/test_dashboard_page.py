@@ -7,6 +7,10 @@ from pathlib import Path
 
 from playwright.sync_api import ConsoleMessage, Page, expect
 
+from demoshape.core.analysis import AnalysisSettings
+from demoshape.core.experiment import LearningSettings
+from demoshape.core.settings_spec import specs
+from demoshape.core.study import StudyConfig
 from tests.dashboard.conftest import submit, wait_job
 from tests.support.live import LiveServer
 
@@ -54,6 +58,9 @@ def test_token_forms_progress_curves_and_compare(page: Page, dash_server: LiveSe
 
     # an analysis from the form, followed to the end
     page.click("nav >> text=Analyses")
+    expect(page.locator("#a-radii")).to_have_value(
+        ", ".join(f"{r:g}" for r in specs(AnalysisSettings)["radii"].default)
+    )
     page.fill("#a-name", "bots <b>r=2</b>")
     page.fill("#a-radii", "0, 2")
     page.click("#a-submit")
@@ -67,6 +74,14 @@ def test_token_forms_progress_curves_and_compare(page: Page, dash_server: LiveSe
     # a small run from the form: the progress bar reaches 100 % and the curves are drawn
     page.click("nav >> text=Runs")
     page.wait_for_function("document.querySelector('#r-analysis').options.length > 1")
+    # the form's defaults are the domain's (read from /openapi.json): every condition kind, 40 runs, alpha 0.1
+    learning = specs(LearningSettings)
+    expect(page.locator("#r-runs")).to_have_value(str(learning["runs"].default))
+    expect(page.locator("#r-alpha")).to_have_value(f"{learning['alpha'].default:g}")
+    checked = page.eval_on_selector_all("input[name=condition]:checked", "els => els.map((e) => e.value)")
+    assert checked == list(specs(StudyConfig)["conditions"].default)
+    for kind in ("shaping", "rl-value", "flat"):
+        page.uncheck(f"input[name=condition][value={kind}]")
     page.select_option("#r-maze", "cliff-walk")
     page.select_option("#r-analysis", index=1)
     page.fill("#r-name", "cliff walk from the form")

@@ -1,5 +1,7 @@
 // Analyses: the list, and the form that submits one (a demonstration filter and the radii) as a job.
+// The radii's and the beacon seed's defaults and bounds come from /openapi.json (settings.js).
 import { api, badge, card, el, field, fmt, follow, message, onToken, page, progressBar, table, when } from "./common.js";
+import { analysisForm, openapi } from "./settings.js";
 
 const main = page("Analyses", "Visit counts and the linear model L fitted to a set of demonstrations.");
 
@@ -9,15 +11,16 @@ const source = el("select", { id: "a-source", name: "source" }, el("option", { v
   el("option", { value: "human" }, "human"), el("option", { value: "bot" }, "bot"));
 const success = el("select", { id: "a-success" }, el("option", { value: "true" }, "successful only"),
   el("option", { value: "" }, "all (only successful ones count)"));
-const minLength = el("input", { id: "a-min-length", type: "number", min: "0", placeholder: "any" });
-const radii = el("input", { id: "a-radii", value: "0, 2, 5, 10", pattern: "[0-9., ]+" });
-const beaconSeed = el("input", { id: "a-beacon-seed", type: "number", min: "0", value: "0" });
-const submit = el("button", { type: "submit", id: "a-submit" }, "Submit analysis");
+const minLength = el("input", { id: "a-min-length", type: "number", placeholder: "any" });
+const radii = el("input", { id: "a-radii", pattern: "[0-9., ]+" });
+const radiiHint = el("span", {});
+const beaconSeed = el("input", { id: "a-beacon-seed", type: "number" });
+const submit = el("button", { type: "submit", id: "a-submit", disabled: true }, "Submit analysis");
 const status = el("div", { id: "a-status" });
 const form = el("form", { id: "analysis-form", onsubmit: (ev) => { ev.preventDefault(); send(); } },
   el("div", { class: "form-grid" }, field("Name", name), field("Player", player, "exact name"),
     field("Source", source), field("Episodes", success), field("Min. length (ticks)", minLength),
-    field("Radii", radii, "comma separated, 0-50"), field("Beacon seed", beaconSeed)),
+    field("Radii", radii, radiiHint), field("Beacon seed", beaconSeed)),
   el("div", { class: "actions" }, submit), status);
 const listBody = el("div", { id: "analysis-list" });
 main.append(card("New analysis", form), card("Analyses", listBody));
@@ -32,7 +35,8 @@ async function send() {
   if (player.value.trim()) filter.player = player.value.trim();
   if (source.value) filter.source = source.value;
   if (minLength.value) filter.min_length = Number(minLength.value);
-  const body = { name: name.value.trim(), filter, radii: values, beacon_seed: Number(beaconSeed.value || 0) };
+  const body = { name: name.value.trim(), filter, radii: values };
+  if (beaconSeed.value !== "") body.beacon_seed = Number(beaconSeed.value);
   submit.disabled = true;
   try {
     const job = await api("/api/analyses", { method: "POST", body });
@@ -71,5 +75,22 @@ async function loadList() {
   }
 }
 
+/** Defaults and bounds from the API's schema; the form is sent only once they are in. */
+async function loadSettings() {
+  try {
+    const form = analysisForm(await openapi());
+    radii.value = form.radii;
+    radiiHint.textContent = form.radiiHint;
+    for (const [input, attrs] of [[beaconSeed, form.beacon_seed], [minLength, form.min_length]]) {
+      for (const [attr, value] of Object.entries(attrs)) input.setAttribute(attr, value);
+    }
+    beaconSeed.value = form.beacon_seed.value;
+    submit.disabled = false;
+  } catch (err) {
+    message(status, `The form's settings could not be read: ${err.message}`);
+  }
+}
+
+loadSettings();
 loadList();
 onToken(loadList);

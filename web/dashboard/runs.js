@@ -1,8 +1,8 @@
 // Runs: the list, and the form that submits a learning run (maze, conditions, analysis, settings) as a job.
+// The settings' defaults, bounds and the condition kinds come from /openapi.json (settings.js).
 import { api, badge, card, el, field, fmt, follow, message, onToken, page, progressBar, table, when } from "./common.js";
+import { openapi, RUN_NUMBERS, runForm } from "./settings.js";
 
-const KINDS = [["none", "none: Q = 0"], ["init", "init: Q from V (eq. 13)"], ["shaping", "shaping (eqs. 2-3)"],
-  ["rl-value", "rl-value: L from source RL"], ["reward-only", "reward-only (control)"], ["flat", "flat V (control)"]];
 const main = page("Runs", "Q-learning in a maze under several transfer conditions, N runs each.");
 
 const name = el("input", { id: "r-name", maxlength: "128", placeholder: "optional" });
@@ -14,22 +14,16 @@ const file = el("input", { id: "r-layout-file", type: "file", accept: ".txt,text
 const preview = el("pre", { class: "layout", id: "r-maze-preview" });
 const uploadBox = el("div", { class: "wide", hidden: true }, field("Layout", layout), field("or a file", file));
 const analysis = el("select", { id: "r-analysis" }, el("option", { value: "" }, "scripted demonstrator (no analysis)"));
-const checks = KINDS.map(([k, label]) => el("label", {}, el("input", { type: "checkbox", name: "condition", value: k,
-  checked: k === "none" || k === "init" }), label));
-const num = (id, value, attrs = {}) => el("input", { id, type: "number", value, step: "any", ...attrs });
-const runs = num("r-runs", "40", { min: "1", max: "1000", step: "1" });
-const episodes = num("r-episodes", "100", { min: "1", step: "1" });
-const alpha = num("r-alpha", "0.1", { min: "0", max: "1" });
-const gamma = num("r-gamma", "0.99", { min: "0", max: "1" });
-const epsilon = num("r-epsilon", "0.05", { min: "0", max: "1" });
-const scale = num("r-scale", "1");
-const seed = num("r-seed", "0", { min: "0", step: "1" });
-const submit = el("button", { type: "submit", id: "r-submit" }, "Submit run");
+const conditionBox = el("div", { class: "checks", id: "r-conditions" });
+const numbers = Object.fromEntries(RUN_NUMBERS.map((key) => [key, el("input", { id: `r-${key}`, type: "number" })]));
+const { runs, episodes, alpha, gamma, epsilon, scale, seed } = numbers;
+let defaultMaze = "";
+const submit = el("button", { type: "submit", id: "r-submit", disabled: true }, "Submit run");
 const status = el("div", { id: "r-status" });
 const form = el("form", { id: "run-form", onsubmit: (ev) => { ev.preventDefault(); send(); } },
   el("div", { class: "form-grid" }, field("Name", name), field("Maze from", mazeSource), field("Shipped maze", maze),
     field("Demonstrations", analysis, "init/shaping/flat use its L"), uploadBox),
-  el("fieldset", {}, el("legend", {}, "Conditions"), el("div", { class: "checks", id: "r-conditions" }, checks)),
+  el("fieldset", {}, el("legend", {}, "Conditions"), conditionBox),
   el("div", { class: "form-grid" }, field("Runs per condition", runs), field("Episodes", episodes),
     field("alpha", alpha), field("gamma", gamma), field("epsilon", epsilon), field("V scale", scale),
     field("Seed", seed)),
@@ -62,7 +56,7 @@ function showPreview() {
 }
 
 async function send() {
-  const conditions = checks.map((c) => c.querySelector("input")).filter((i) => i.checked).map((i) => i.value);
+  const conditions = [...conditionBox.querySelectorAll("input:checked")].map((i) => i.value);
   if (!conditions.length) {
     message(status, "Pick at least one condition.");
     return;
@@ -96,7 +90,7 @@ async function send() {
 async function loadChoices() {
   try {
     mazes = (await api("/api/dashboard/mazes")).items;
-    const keep = maze.value || "fig3";
+    const keep = maze.value || defaultMaze;
     maze.replaceChildren(...mazes.map((m) => el("option", { value: m.name, selected: m.name === keep },
       `${m.name} (${m.rows}x${m.cols})`)));
     showPreview();
@@ -128,10 +122,29 @@ async function loadList() {
   }
 }
 
+/** Defaults, bounds and condition kinds from the API's schema; the form is sent only once they are in. */
+async function loadSettings() {
+  try {
+    const form = runForm(await openapi());
+    defaultMaze = form.maze;
+    for (const key of RUN_NUMBERS) {
+      for (const [attr, value] of Object.entries(form[key])) numbers[key].setAttribute(attr, value);
+      numbers[key].value = form[key].value;
+    }
+    conditionBox.replaceChildren(...form.conditions.map((c) => el("label", { title: c.description },
+      el("input", { type: "checkbox", name: "condition", value: c.value, checked: c.checked }), c.value,
+      el("span", { class: "muted" }, ` ${c.description}`))));
+    submit.disabled = false;
+  } catch (err) {
+    message(status, `The form's settings could not be read: ${err.message}`);
+  }
+}
+
 function load() {
   loadChoices();
   loadList();
 }
 
-load();
+loadSettings().then(loadChoices);
+loadList();
 onToken(load);
