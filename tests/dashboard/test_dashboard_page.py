@@ -73,7 +73,7 @@ def test_token_forms_progress_curves_and_compare(page: Page, dash_server: LiveSe
 
     # a small run from the form: the progress bar reaches 100 % and the curves are drawn
     page.click("nav >> text=Runs")
-    page.wait_for_function("document.querySelector('#r-analysis').options.length > 1")
+    page.wait_for_function("document.querySelector('#r-analysis')?.options.length > 1")
     # the form's defaults are the domain's (read from /openapi.json): every condition kind, 40 runs, alpha 0.1
     learning = specs(LearningSettings)
     expect(page.locator("#r-runs")).to_have_value(str(learning["runs"].default))

@@ -79,12 +79,12 @@ async function loadList() {
 async function loadSettings() {
   try {
     const form = analysisForm(await openapi());
-    radii.value = form.radii;
+    // value attributes: shown unless the researcher has already typed into the input
+    radii.setAttribute("value", form.radii);
     radiiHint.textContent = form.radiiHint;
     for (const [input, attrs] of [[beaconSeed, form.beacon_seed], [minLength, form.min_length]]) {
       for (const [attr, value] of Object.entries(attrs)) input.setAttribute(attr, value);
     }
-    beaconSeed.value = form.beacon_seed.value;
     submit.disabled = false;
   } catch (err) {
     message(status, `The form's settings could not be read: ${err.message}`);

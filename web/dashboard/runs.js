@@ -127,13 +127,13 @@ async function loadSettings() {
   try {
     const form = runForm(await openapi());
     defaultMaze = form.maze;
+    // the value attribute: shown unless the researcher has already typed into the input
     for (const key of RUN_NUMBERS) {
       for (const [attr, value] of Object.entries(form[key])) numbers[key].setAttribute(attr, value);
-      numbers[key].value = form[key].value;
     }
     conditionBox.replaceChildren(...form.conditions.map((c) => el("label", { title: c.description },
-      el("input", { type: "checkbox", name: "condition", value: c.value, checked: c.checked }), c.value,
-      el("span", { class: "muted" }, ` ${c.description}`))));
+      el("input", { type: "checkbox", name: "condition", value: c.value, checked: c.checked }), el("span", { class: "kind" }, c.value),
+      el("span", { class: "muted" }, c.description))));
     submit.disabled = false;
   } catch (err) {
     message(status, `The form's settings could not be read: ${err.message}`);
