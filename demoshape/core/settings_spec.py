@@ -14,9 +14,9 @@ from __future__ import annotations
 
 import ast
 import dataclasses
-import functools
 import inspect
 import itertools
+import operator
 import textwrap
 import typing
 from dataclasses import dataclass
@@ -56,10 +56,10 @@ class Bounds:
     def violation(self, value: float) -> str | None:
         """Why ``value`` is out of bounds, or None."""
         for name, limit, ok in (
-            ("ge", self.ge, lambda v, b: v >= b),
-            ("gt", self.gt, lambda v, b: v > b),
-            ("le", self.le, lambda v, b: v <= b),
-            ("lt", self.lt, lambda v, b: v < b),
+            ("ge", self.ge, operator.ge),
+            ("gt", self.gt, operator.gt),
+            ("le", self.le, operator.le),
+            ("lt", self.lt, operator.lt),
         ):
             if limit is not None and not ok(value, limit):
                 return f"must be {SYMBOLS[name]} {limit:g}, got {value!r}"
@@ -153,7 +153,6 @@ def like(cls: type, name: str) -> Any:
     return dataclasses.field(default=source.default, metadata={KEY: meta})
 
 
-@functools.cache
 def _docstrings(cls: type) -> dict[str, str]:
     """Attribute docstrings of a class body: the string literal right below ``name: type = ...``."""
     node = ast.parse(textwrap.dedent(inspect.getsource(cls))).body[0]
@@ -171,9 +170,17 @@ def _docstrings(cls: type) -> dict[str, str]:
     return out
 
 
-@functools.cache
+_SPECS: dict[type, dict[str, Spec]] = {}
+
+
 def specs(cls: type) -> dict[str, Spec]:
     """Every setting of a config dataclass by field name (nested config dataclasses are not settings)."""
+    if cls not in _SPECS:
+        _SPECS[cls] = _read(cls)
+    return _SPECS[cls]
+
+
+def _read(cls: type) -> dict[str, Spec]:
     hints = typing.get_type_hints(cls)
     docs = _docstrings(cls)
     out: dict[str, Spec] = {}
@@ -188,7 +195,7 @@ def specs(cls: type) -> dict[str, Spec]:
     return out
 
 
-def check(config: Any) -> None:
+def check(config: object) -> None:
     """Raise ValueError naming the first setting of ``config`` out of its domain bounds."""
     for name, spec in specs(type(config)).items():
         why = spec.problem(getattr(config, name))

@@ -60,7 +60,7 @@ _RunFields: Any = create_model(
     "RunIn",
     name=(str, Field("", max_length=128, pattern=NO_NUL)),
     maze=(
-        Literal.__getitem__(maze_mod.SHIPPED),
+        setting_fields.choice_type(maze_mod.SHIPPED),
         Field(STUDY["maze"].default, description="a shipped layout (ignored with layout)"),
     ),
     layout=(

@@ -7,6 +7,7 @@ dataclasses, and the dashboards read their form defaults from it.
 
 from __future__ import annotations
 
+from types import GenericAlias
 from typing import Annotated, Any, Literal
 
 from pydantic import Field
@@ -30,17 +31,18 @@ def field(spec: Spec, *, optional: bool = False, description: str | None = None,
 
     ``optional``: the default is null, meaning the server derives the value (e.g. from an analysis).
     ``item``: the type of one value, when it is not the spec's own (a Literal with descriptions)."""
-    bounds = spec.server_bounds.as_dict()
+    b = spec.server_bounds
+    text = description or help_text(spec)
     one = item if item is not None else choice_type(spec.choices) if spec.choices else spec.item_type
     if spec.is_tuple:
-        annotation: Any = list[Annotated[one, Field(**bounds)]] if bounds else list[one]
-        limits: dict[str, Any] = {"min_length": spec.min_items, "max_length": spec.server_max_items}
-        default: Any = list(spec.default)
+        annotation: Any = GenericAlias(list, (Annotated[one, Field(ge=b.ge, gt=b.gt, le=b.le, lt=b.lt)],))
+        default = None if optional else list(spec.default)
+        info = Field(default, description=text, min_length=spec.min_items, max_length=spec.server_max_items)
     else:
-        annotation, limits, default = one, bounds, spec.default
-    if optional:
-        annotation, default = annotation | None, None
-    return annotation, Field(default, description=description or help_text(spec), **limits)
+        annotation = one
+        default = None if optional else spec.default
+        info = Field(default, description=text, ge=b.ge, gt=b.gt, le=b.le, lt=b.lt)
+    return (annotation | None if optional else annotation), info
 
 
 def help_text(spec: Spec) -> str:
