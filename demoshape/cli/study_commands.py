@@ -9,10 +9,8 @@ from pathlib import Path
 from typing import Any
 
 from demoshape.cli import setting_flags
-from demoshape.core.analysis import AnalysisSettings
-from demoshape.core.experiment import LearningSettings
+from demoshape.core.configs import AnalysisSettings, LearningSettings, StudyConfig
 from demoshape.core.settings_spec import specs
-from demoshape.core.study import StudyConfig
 from demoshape.core.transfer import CONDITION_KINDS, ValueScale
 
 KIND_HELP = "Comma-separated, some of: " + " ".join(f"{k.name}: {k.description}" for k in CONDITION_KINDS)

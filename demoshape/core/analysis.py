@@ -10,7 +10,6 @@ import numpy as np
 from demoshape.core.agent_space import AgentSpace, beacons_around
 from demoshape.core.demos_format import Demonstration
 from demoshape.core.flappy import Physics
-from demoshape.core.settings_spec import Bounds, check, setting
 from demoshape.core.source_rl import counting_domain, state_values
 from demoshape.core.value_model import LinearValueModel, fit
 from demoshape.core.visits import Domain, count_visits
@@ -19,21 +18,6 @@ GOAL = (0.0, 0.0)
 """The source task's goal in counting coordinates: at the next tube's right edge, on its window's middle line."""
 NEAR_GOAL = (1.0, 0.0)
 """Beacon 5's offset from the goal: one unit before it, as the maze's beacon 5 is one cell from its goal."""
-
-
-@dataclass(frozen=True)
-class AnalysisSettings:
-    """What an analysis job asks for: one :func:`analyze` per radius, all with the same beacons."""
-
-    radii: tuple[float, ...] = setting(
-        (0.0, 2.0, 5.0, 10.0), ge=0, server=Bounds(le=50), min_items=1, server_max_items=20
-    )
-    """Counting radii: visits within this distance of a state count for it; L is fitted once per radius."""
-    beacon_seed: int = setting(0, ge=0, server=Bounds(le=2**31))
-    """Places the source task's four random beacons."""
-
-    def __post_init__(self) -> None:
-        check(self)
 
 
 def source_agent_space(physics: Physics, beacon_seed: int = 0) -> AgentSpace:

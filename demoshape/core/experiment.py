@@ -9,43 +9,17 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from demoshape.core import qlearning
+from demoshape.core.configs import LearningSettings as LearningSettings  # defined there, re-exported
 from demoshape.core.maze import Maze
-from demoshape.core.settings_spec import Bounds, check, setting
 from demoshape.core.transfer import start_for
 
 Progress = Callable[[int, int], None]
 """Called with (episodes done, episodes in all) summed over runs."""
-
-
-@dataclass(frozen=True)
-class LearningSettings:
-    runs: int = setting(40, ge=1, server=Bounds(le=1000))
-    """Independent runs per condition."""
-    episodes: int = setting(100, ge=1, server=Bounds(le=1_000_000))
-    """Episodes per run."""
-    alpha: float = setting(0.1, gt=0, le=1)
-    """Learning rate of eq. 1."""
-    gamma: float = setting(0.99, ge=0, le=1)
-    """Discount factor."""
-    epsilon: float = setting(0.05, ge=0, le=1)
-    """Probability of a random action."""
-    max_steps: int = setting(5_000_000, ge=1, server=Bounds(le=50_000_000))
-    """Agent steps after which an episode is cut (counted in ``truncated``)."""
-    seed: int = setting(0, ge=0, server=Bounds(le=2**31))
-    """Seed of the runs' generators."""
-    block: int = setting(10, ge=1)
-    """Episodes per kernel call: progress granularity only."""
-
-    def __post_init__(self) -> None:
-        check(self)
-
-    def to_dict(self) -> dict[str, float | int]:
-        return asdict(self)
 
 
 @dataclass(frozen=True)

@@ -10,21 +10,22 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
 
 from demoshape.core import maze as maze_mod
 from demoshape.core import statistics
-from demoshape.core.analysis import Analysis, AnalysisSettings, analyze, analyze_rl, successful
+from demoshape.core.analysis import Analysis, analyze, analyze_rl, successful
+from demoshape.core.configs import StudyConfig as StudyConfig  # defined there, re-exported
+from demoshape.core.configs import plan as plan
 from demoshape.core.demonstrator import Skill, play
 from demoshape.core.demos_format import Demonstration, from_game
 from demoshape.core.experiment import (
     BlockResult,
     Condition,
     ConditionResult,
-    LearningSettings,
     Progress,
     RunBlock,
     blocks,
@@ -33,8 +34,7 @@ from demoshape.core.experiment import (
 )
 from demoshape.core.flappy import Physics
 from demoshape.core.maze import Maze
-from demoshape.core.settings_spec import Bounds, check, like, setting
-from demoshape.core.transfer import KINDS, ValueScale, maze_values
+from demoshape.core.transfer import maze_values
 
 StudyProgress = Callable[[str, int, int], None]
 """Called with (what is running, units done, units in all); units are run-episodes."""
@@ -51,59 +51,6 @@ def local_executor(todo: list[RunBlock], progress: Progress) -> list[BlockResult
         out.append(run_block(b, lambda done, _all, base=base: progress(base + done, total)))
         base += b.count * b.settings.episodes
     return out
-
-
-@dataclass(frozen=True)
-class StudyConfig:
-    maze: str = setting("fig3")
-    """A shipped layout name or a layout file (or, with ``layout``, just the maze's name)."""
-    layout: str = setting("")
-    """An ASCII layout given as text (an uploaded maze); empty: load ``maze``."""
-    demos: tuple[int, ...] = setting((5, 20, 100), ge=1, server=Bounds(le=1_000_000), min_items=1, server_max_items=20)
-    """Numbers of successful demonstrations compared in Fig. 6."""
-    radii: tuple[float, ...] = like(AnalysisSettings, "radii")
-    """Counting radii compared in Fig. 7."""
-    conditions: tuple[str, ...] = setting(KINDS, choices=KINDS, min_items=1, server_max_items=len(KINDS))
-    """Condition kinds to run."""
-    fig6_radius: float = setting(2.0, ge=0, server=Bounds(le=50))
-    """Counting radius of the Fig. 6 sweep (and of shaping and flat)."""
-    fig7_demos: int = setting(0, ge=0)
-    """Demonstrations of the Fig. 7 sweep; 0 means the largest of ``demos``."""
-    learning: LearningSettings = field(default_factory=LearningSettings)
-    value_scale: ValueScale = field(default_factory=ValueScale)
-    beacon_seed: int = like(AnalysisSettings, "beacon_seed")
-    demo_seed: int = setting(0, ge=0)
-    """Seeds the demonstrator's games when no demonstrations are given."""
-    source_rl_ticks: int = setting(10_000_000, ge=1)
-    """Ticks of Q-learning in the source task for ``rl-value``."""
-
-    def __post_init__(self) -> None:
-        check(self)
-
-    @property
-    def sweep_demos(self) -> int:
-        return self.fig7_demos or max(self.demos)
-
-    def to_dict(self) -> dict[str, Any]:
-        out = asdict(self)
-        out["fig7_demos"] = self.sweep_demos
-        return out
-
-    @classmethod
-    def from_dict(cls, data: dict[str, Any]) -> StudyConfig:
-        """The inverse of :meth:`to_dict` (a results document's ``config`` reruns the study)."""
-        d = dict(data)
-        learning = LearningSettings(**d.pop("learning", {}))
-        scale = ValueScale(**d.pop("value_scale", {}))
-        for key in ("demos", "radii", "conditions"):
-            if key in d:
-                d[key] = tuple(d[key])
-        return cls(learning=learning, value_scale=scale, **d)
-
-    @property
-    def units(self) -> int:
-        """Run-episodes the study computes: its progress total."""
-        return len(plan(self)[1]) * self.learning.runs * self.learning.episodes
 
 
 def bot_demonstrations(
@@ -138,28 +85,6 @@ class StudyResult:
 
     def condition(self, name: str) -> ConditionResult:
         return next(c for c in self.conditions if c.condition.name == name)
-
-
-def plan(config: StudyConfig) -> tuple[list[tuple[int, float]], list[tuple[str, str, int | None, float | None]]]:
-    """The analyses (demos, radius) and conditions (name, kind, demos, radius) a config asks for."""
-    kinds = set(config.conditions)
-    d7, r6 = config.sweep_demos, config.fig6_radius
-    wanted: list[tuple[str, str, int | None, float | None]] = []
-    if "none" in kinds:
-        wanted.append(("none", "none", None, None))
-    if "init" in kinds:
-        pairs = [(d, r6) for d in config.demos] + [(d7, r) for r in config.radii]
-        for d, r in dict.fromkeys(pairs):
-            wanted.append((f"init d={d} r={r:g}", "init", d, r))
-    if "rl-value" in kinds:
-        wanted.append(("rl-value", "rl-value", None, None))
-    for kind in ("shaping", "flat"):
-        if kind in kinds:
-            wanted.append((f"{kind} d={d7} r={r6:g}", kind, d7, r6))
-    if "reward-only" in kinds:
-        wanted.append(("reward-only", "reward-only", None, None))
-    analyses = list(dict.fromkeys((d, r) for _, k, d, r in wanted if d is not None and r is not None))
-    return analyses, wanted
 
 
 def run_study(

@@ -14,10 +14,8 @@ from typing import Annotated, Any, Literal
 from pydantic import BaseModel, Field, create_model
 
 from demoshape.core import maze as maze_mod
-from demoshape.core.analysis import AnalysisSettings
-from demoshape.core.experiment import LearningSettings
+from demoshape.core.configs import AnalysisSettings, LearningSettings, StudyConfig
 from demoshape.core.settings_spec import specs
-from demoshape.core.study import StudyConfig
 from demoshape.core.transfer import CONDITION_KINDS, KINDS, ValueScale
 from demoshape.server.api import setting_fields
 from demoshape.server.api.routes.demonstrations import MAX_INT, NO_NUL

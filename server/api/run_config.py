@@ -11,9 +11,8 @@ from typing import Any
 from sqlalchemy.orm import Session
 
 from demoshape.core import maze as maze_mod
-from demoshape.core.experiment import LearningSettings
+from demoshape.core.configs import LearningSettings, StudyConfig, plan
 from demoshape.core.settings_spec import specs
-from demoshape.core.study import StudyConfig, plan
 from demoshape.core.transfer import NEEDS_DEMONSTRATIONS, ValueScale
 from demoshape.server.api.job_requests import found
 from demoshape.server.api.job_schemas import STUDY, RunIn

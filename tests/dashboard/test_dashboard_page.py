@@ -7,10 +7,8 @@ from pathlib import Path
 
 from playwright.sync_api import ConsoleMessage, Page, expect
 
-from demoshape.core.analysis import AnalysisSettings
-from demoshape.core.experiment import LearningSettings
+from demoshape.core.configs import AnalysisSettings, LearningSettings, StudyConfig
 from demoshape.core.settings_spec import specs
-from demoshape.core.study import StudyConfig
 from tests.dashboard.conftest import submit, wait_job
 from tests.support.live import LiveServer
 

@@ -20,10 +20,8 @@ import pytest
 from pydantic import ValidationError
 
 from demoshape.cli import build_parser
-from demoshape.core.analysis import AnalysisSettings
-from demoshape.core.experiment import LearningSettings
+from demoshape.core.configs import AnalysisSettings, LearningSettings, StudyConfig
 from demoshape.core.settings_spec import SYMBOLS, Bounds, Spec, specs
-from demoshape.core.study import StudyConfig
 from demoshape.core.transfer import CONDITION_KINDS, KINDS, ValueScale
 from demoshape.server.api.job_schemas import AnalysisIn, RunIn
 from demoshape.server.app import create_app
