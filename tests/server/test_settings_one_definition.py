@@ -13,6 +13,7 @@ import math
 import re
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -188,6 +189,14 @@ def test_cli_flags_parse_to_the_domain_defaults_and_check_its_bounds(capsys: pyt
     for value, allowed in _cases(radius, False):
         assert (_accepts([*analyze, "--radius", repr(value)]) is not None) == allowed, value
     assert _accepts(analyze) is None  # --radius is required
+
+
+def test_the_generated_flags_keep_the_command_light() -> None:
+    """Flags come from demoshape.core.configs, which loads neither numba nor scipy: ``demoshape --help`` stays
+    instant (the kernels and the statistics load when a command runs)."""
+    code = "import sys, demoshape.cli; print(sorted(m for m in ('numba', 'scipy') if m in sys.modules))"
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60, check=True)
+    assert done.stdout.strip() == "[]"
 
 
 # --- the API -------------------------------------------------------------------------------------------------
