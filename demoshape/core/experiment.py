@@ -9,42 +9,17 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from demoshape.core import qlearning
+from demoshape.core.configs import LearningSettings as LearningSettings  # defined there, re-exported
 from demoshape.core.maze import Maze
 from demoshape.core.transfer import start_for
 
 Progress = Callable[[int, int], None]
 """Called with (episodes done, episodes in all) summed over runs."""
-
-
-@dataclass(frozen=True)
-class LearningSettings:
-    """The Q-learning parameters shared by every condition of a study."""
-
-    runs: int = 40
-    """Independent runs per condition."""
-    episodes: int = 100
-    """Episodes per run."""
-    alpha: float = 0.1
-    """Learning rate of eq. 1."""
-    gamma: float = 0.99
-    """Discount factor."""
-    epsilon: float = 0.05
-    """Probability of a random action."""
-    max_steps: int = 5_000_000
-    """Agent steps after which an episode is cut (counted in ``truncated``)."""
-    seed: int = 0
-    """Seed of the runs' generators."""
-    block: int = 10
-    """Episodes per kernel call: progress granularity only."""
-
-    def to_dict(self) -> dict[str, float | int]:
-        """Plain numbers for the results document."""
-        return asdict(self)
 
 
 @dataclass(frozen=True)

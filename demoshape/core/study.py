@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -18,13 +18,14 @@ import numpy as np
 from demoshape.core import maze as maze_mod
 from demoshape.core import statistics
 from demoshape.core.analysis import Analysis, analyze, analyze_rl, successful
+from demoshape.core.configs import StudyConfig as StudyConfig  # defined there, re-exported
+from demoshape.core.configs import plan as plan
 from demoshape.core.demonstrator import Skill, play
 from demoshape.core.demos_format import Demonstration, from_game
 from demoshape.core.experiment import (
     BlockResult,
     Condition,
     ConditionResult,
-    LearningSettings,
     Progress,
     RunBlock,
     blocks,
@@ -33,7 +34,7 @@ from demoshape.core.experiment import (
 )
 from demoshape.core.flappy import Physics
 from demoshape.core.maze import Maze
-from demoshape.core.transfer import KINDS, ValueScale, maze_values
+from demoshape.core.transfer import maze_values
 
 StudyProgress = Callable[[str, int, int], None]
 """Called with (what is running, units done, units in all); units are run-episodes."""
@@ -54,70 +55,6 @@ def local_executor(todo: list[RunBlock], progress: Progress) -> list[BlockResult
         out.append(run_block(b, report))
         base += b.count * b.settings.episodes
     return out
-
-
-@dataclass(frozen=True)
-class StudyConfig:
-    """Everything that decides a study's numbers; stored in its results document so it can be rerun."""
-
-    maze: str = "fig3"
-    """A shipped layout name or a layout file (or, with ``layout``, just the maze's name)."""
-    layout: str = ""
-    """An ASCII layout given as text (an uploaded maze); empty: load ``maze``."""
-    demos: tuple[int, ...] = (5, 20, 100)
-    """Numbers of successful demonstrations compared in Fig. 6."""
-    radii: tuple[float, ...] = (0.0, 2.0, 5.0, 10.0)
-    """Counting radii compared in Fig. 7."""
-    conditions: tuple[str, ...] = KINDS
-    """Condition kinds to run."""
-    fig6_radius: float = 2.0
-    """Counting radius of the Fig. 6 sweep (and of shaping and flat)."""
-    fig7_demos: int = 0
-    """Demonstrations of the Fig. 7 sweep; 0 means the largest of ``demos``."""
-    learning: LearningSettings = field(default_factory=LearningSettings)
-    value_scale: ValueScale = field(default_factory=ValueScale)
-    beacon_seed: int = 0
-    """Places the source task's four random beacons."""
-    demo_seed: int = 0
-    """Seeds the demonstrator's games when no demonstrations are given."""
-    source_rl_ticks: int = 10_000_000
-    """Ticks of Q-learning in the source task for ``rl-value``."""
-
-    def __post_init__(self) -> None:
-        unknown = set(self.conditions) - set(KINDS)
-        if unknown:
-            raise ValueError(f"unknown conditions {sorted(unknown)}; expected some of {list(KINDS)}")
-        if not self.demos or min(self.demos) < 1:
-            raise ValueError("demos must be positive numbers of demonstrations")
-        if not self.radii or min(self.radii) < 0:
-            raise ValueError("radii must be numbers >= 0")
-
-    @property
-    def sweep_demos(self) -> int:
-        """Demonstrations used by the radius sweep (Fig. 7): ``fig7_demos``, or the most asked for."""
-        return self.fig7_demos or max(self.demos)
-
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-ready, with ``fig7_demos`` resolved so the document says what ran."""
-        out = asdict(self)
-        out["fig7_demos"] = self.sweep_demos
-        return out
-
-    @classmethod
-    def from_dict(cls, data: dict[str, Any]) -> StudyConfig:
-        """The inverse of :meth:`to_dict` (a results document's ``config`` reruns the study)."""
-        d = dict(data)
-        learning = LearningSettings(**d.pop("learning", {}))
-        scale = ValueScale(**d.pop("value_scale", {}))
-        for key in ("demos", "radii", "conditions"):
-            if key in d:
-                d[key] = tuple(d[key])
-        return cls(learning=learning, value_scale=scale, **d)
-
-    @property
-    def units(self) -> int:
-        """Run-episodes the study computes: its progress total."""
-        return len(plan(self)[1]) * self.learning.runs * self.learning.episodes
 
 
 def bot_demonstrations(
@@ -155,28 +92,6 @@ class StudyResult:
     def condition(self, name: str) -> ConditionResult:
         """The result of the condition called ``name``."""
         return next(c for c in self.conditions if c.condition.name == name)
-
-
-def plan(config: StudyConfig) -> tuple[list[tuple[int, float]], list[tuple[str, str, int | None, float | None]]]:
-    """The analyses (demos, radius) and conditions (name, kind, demos, radius) a config asks for."""
-    kinds = set(config.conditions)
-    d7, r6 = config.sweep_demos, config.fig6_radius
-    wanted: list[tuple[str, str, int | None, float | None]] = []
-    if "none" in kinds:
-        wanted.append(("none", "none", None, None))
-    if "init" in kinds:
-        pairs = [(d, r6) for d in config.demos] + [(d7, r) for r in config.radii]
-        for d, r in dict.fromkeys(pairs):
-            wanted.append((f"init d={d} r={r:g}", "init", d, r))
-    if "rl-value" in kinds:
-        wanted.append(("rl-value", "rl-value", None, None))
-    for kind in ("shaping", "flat"):
-        if kind in kinds:
-            wanted.append((f"{kind} d={d7} r={r6:g}", kind, d7, r6))
-    if "reward-only" in kinds:
-        wanted.append(("reward-only", "reward-only", None, None))
-    analyses = list(dict.fromkeys((d, r) for _, k, d, r in wanted if d is not None and r is not None))
-    return analyses, wanted
 
 
 def run_study(
