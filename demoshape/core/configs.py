@@ -1,5 +1,7 @@
-"""The settings of a study, of its learning runs and of its analyses, defined once: each field's default,
-bounds (:func:`~demoshape.core.settings_spec.setting`) and help (the docstring below it). With
+"""The settings of a study, of its learning runs and of its analyses, defined once.
+
+Each field has its default, bounds (:func:`~demoshape.core.settings_spec.setting`) and help (the docstring below
+it). With
 :class:`~demoshape.core.transfer.ValueScale` (beside the code that applies it), these are every run setting; the
 CLI's flags, the API's request models and, through ``/openapi.json``, the dashboards' forms are generated from them.
 
@@ -19,6 +21,8 @@ from demoshape.core.transfer import KINDS, ValueScale
 
 @dataclass(frozen=True)
 class LearningSettings:
+    """The Q-learning parameters shared by every condition of a study."""
+
     runs: int = setting(40, ge=1, server=Bounds(le=1000))
     """Independent runs per condition."""
     episodes: int = setting(100, ge=1, server=Bounds(le=1_000_000))
@@ -40,6 +44,7 @@ class LearningSettings:
         check(self)
 
     def to_dict(self) -> dict[str, float | int]:
+        """Plain numbers for the results document."""
         return asdict(self)
 
 
@@ -60,6 +65,8 @@ class AnalysisSettings:
 
 @dataclass(frozen=True)
 class StudyConfig:
+    """Everything that decides a study's numbers; stored in its results document so it can be rerun."""
+
     maze: str = setting("fig3")
     """A shipped layout name or a layout file (or, with ``layout``, just the maze's name)."""
     layout: str = setting("")
@@ -87,9 +94,11 @@ class StudyConfig:
 
     @property
     def sweep_demos(self) -> int:
+        """Demonstrations used by the radius sweep (Fig. 7): ``fig7_demos``, or the most asked for."""
         return self.fig7_demos or max(self.demos)
 
     def to_dict(self) -> dict[str, Any]:
+        """The config as plain JSON values (``fig7_demos`` resolved), for the results document."""
         out = asdict(self)
         out["fig7_demos"] = self.sweep_demos
         return out

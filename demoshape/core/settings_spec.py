@@ -87,6 +87,7 @@ class Spec:
 
     @property
     def is_tuple(self) -> bool:
+        """A list setting (a CLI flag of comma-separated values, a JSON array)."""
         return typing.get_origin(self.type) is tuple
 
     @property
@@ -96,10 +97,12 @@ class Spec:
 
     @property
     def server_bounds(self) -> Bounds:
+        """The bounds one API request must keep: the domain's, tightened by the server's limits."""
         return self.bounds.tighter(self.server)
 
     @property
     def flag(self) -> str:
+        """The CLI flag of this setting (``--beacon-seed`` for ``beacon_seed``)."""
         return "--" + self.name.replace("_", "-")
 
     def item_problem(self, value: Any) -> str | None:

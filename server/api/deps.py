@@ -20,11 +20,11 @@ from sqlalchemy.orm import Session
 from demoshape.server.errors import ApiError
 from demoshape.server.play.hub import Hub
 from demoshape.server.settings import Settings
-from demoshape.storage.db import get_row, key_length
+from demoshape.storage.db import get_row
 
 M = TypeVar("M")
 SHOWN = 40
-"""Characters of an unknown id a 404 message repeats (at least; ids that fit their column are shown whole)."""
+"""Characters of an unknown id a 404 message repeats by default (job, analysis and run ids are 32 long)."""
 
 
 def get_db(request: Request) -> Iterator[Session]:
@@ -68,11 +68,12 @@ SettingsDep = Annotated[Settings, Depends(get_settings)]
 Researcher = Depends(require_researcher)
 
 
-def get_or_404(db: Session, model: type[M], key: str, what: str) -> M:
-    """The ``model`` row whose primary key is ``key``, or the 404 ``not_found`` error naming ``what``."""
+def get_or_404(db: Session, model: type[M], key: str, what: str, shown: int | None = SHOWN) -> M:
+    """The ``model`` row whose primary key is ``key``, or the 404 ``not_found`` error naming ``what`` and the
+    first ``shown`` characters of the key (None: all of it)."""
     row = get_row(db, model, key)
     if row is None:
-        raise ApiError(404, "not_found", f"no {what} {key[: max(SHOWN, key_length(model) or 0)]!r}")
+        raise ApiError(404, "not_found", f"no {what} {key[:shown]!r}")
     return row
 
 

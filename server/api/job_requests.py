@@ -1,4 +1,4 @@
-"""What the jobs routes share: the id path parameter, ``Idempotency-Key`` handling and lookup-or-404.
+"""What the job submissions share: ``Idempotency-Key`` handling and their documented responses.
 
 A resubmission with the same ``Idempotency-Key`` returns the first job (200) if it is the same request (its
 settings hash to the same digest), else 409.
@@ -8,24 +8,19 @@ from __future__ import annotations
 
 import hashlib
 import json
-from typing import Annotated, Any, TypeVar
+from typing import Annotated, Any
 
-from fastapi import Header, Path
+from fastapi import Header
 from fastapi.responses import JSONResponse
 from pydantic import BaseModel
 from sqlalchemy.orm import Session
 
 from demoshape.server.api.job_documents import job_document
 from demoshape.server.api.job_schemas import JobOut
-from demoshape.server.api.routes.demonstrations import NO_NUL
 from demoshape.server.errors import ApiError, responses
 from demoshape.storage import jobs
 
-T = TypeVar("T")
-Id = Annotated[str, Path(pattern=NO_NUL, max_length=200)]
 IdempotencyKey = Annotated[str | None, Header(alias="Idempotency-Key", max_length=128)]
-MAX_ID = 32
-"""Ids are at most this long; a longer one is looked up nowhere."""
 
 
 def submission_responses(*codes: int) -> dict[int | str, dict[str, Any]]:
@@ -51,10 +46,3 @@ def existing(db: Session, key: str | None, digest: str) -> JSONResponse | None:
             409, "idempotency_conflict", f"Idempotency-Key {key!r} was used for a different request (job {job.id})"
         )
     return JSONResponse(job_document(job), 200)
-
-
-def found(row: T | None, what: str, key: str) -> T:
-    """The row, or the API's 404 naming what was looked for (written here: the shared deps are not ours)."""
-    if row is None:
-        raise ApiError(404, "not_found", f"no {what} {key[:40]!r}")
-    return row

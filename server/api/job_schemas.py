@@ -9,7 +9,7 @@ run-only counts of an analysis job) stays out.
 from __future__ import annotations
 
 from datetime import datetime
-from typing import Annotated, Any, Literal
+from typing import TYPE_CHECKING, Annotated, Any, Literal
 
 from pydantic import BaseModel, Field, create_model
 
@@ -18,11 +18,10 @@ from demoshape.core.configs import AnalysisSettings, LearningSettings, StudyConf
 from demoshape.core.settings_spec import specs
 from demoshape.core.transfer import CONDITION_KINDS, KINDS, ValueScale
 from demoshape.server.api import setting_fields
-from demoshape.server.api.routes.demonstrations import MAX_INT, NO_NUL
+from demoshape.server.api.types import MAX_INT, NO_NUL
+from demoshape.storage.models import JobKind, JobStatus
 
 MAX_LAYOUT_CHARS = 250_000
-JobStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
-JobKind = Literal["analysis", "run"]
 Kind = setting_fields.choice_type(KINDS, tuple(k.description for k in CONDITION_KINDS))
 """A condition kind, from the domain's registry; its schema lists each kind's description."""
 
@@ -38,7 +37,7 @@ class DemoFilterIn(BaseModel):
     success: bool | None = Field(True, description="analyses count successful episodes: the default")
     since: datetime | None = None
     until: datetime | None = None
-    min_length: int | None = Field(None, ge=0, le=MAX_INT)
+    min_length: Annotated[int, setting_fields.NUMBER_NOT_BOOL] | None = Field(None, ge=0, le=MAX_INT)
 
 
 _AnalysisFields: Any = create_model(
@@ -53,9 +52,12 @@ _AnalysisFields: Any = create_model(
 class AnalysisIn(_AnalysisFields):
     """An analysis: which demonstrations (a filter), the counting radii and the beacon seed."""
 
+    if TYPE_CHECKING:  # the fields are generated from the settings; pydantic checks them, mypy cannot see them
 
-_RunFields: Any = create_model(
-    "RunIn",
+        def __getattr__(self, name: str) -> Any: ...
+
+
+_run_fields: dict[str, Any] = dict(
     name=(str, Field("", max_length=128, pattern=NO_NUL)),
     maze=(
         setting_fields.choice_type(maze_mod.SHIPPED),
@@ -100,11 +102,16 @@ _RunFields: Any = create_model(
     beacon_seed=setting_fields.field(STUDY["beacon_seed"]),
     max_steps=setting_fields.field(LEARNING["max_steps"]),
 )
+_RunFields: Any = create_model("RunIn", **_run_fields)
 
 
 class RunIn(_RunFields):
     """A learning run: the maze, the demonstrations (an analysis or the scripted demonstrator), the conditions
     and the learning settings (the CLI's reproduce flags, with the server's limits on one request)."""
+
+    if TYPE_CHECKING:  # the fields are generated from the settings; pydantic checks them, mypy cannot see them
+
+        def __getattr__(self, name: str) -> Any: ...
 
 
 # --- responses -----------------------------------------------------------------------------------------------

@@ -14,10 +14,11 @@ from demoshape.core import maze as maze_mod
 from demoshape.core.configs import LearningSettings, StudyConfig, plan
 from demoshape.core.settings_spec import specs
 from demoshape.core.transfer import NEEDS_DEMONSTRATIONS, ValueScale
-from demoshape.server.api.job_requests import found
+from demoshape.server.api.deps import get_or_404
 from demoshape.server.api.job_schemas import STUDY, RunIn
 from demoshape.server.errors import ApiError
-from demoshape.storage import data, jobs
+from demoshape.storage import data
+from demoshape.storage.models import Analysis
 
 MAX_WORK = 50_000_000
 """Most run-episodes one run job may ask for."""
@@ -41,7 +42,7 @@ def run_config(body: RunIn, db: Session) -> tuple[StudyConfig, list[str] | None]
     radii: tuple[float, ...] = STUDY["radii"].default
     demos: tuple[int, ...] = STUDY["demos"].default
     if body.analysis_id is not None:
-        analysis = found(jobs.get_analysis(db, body.analysis_id), "analysis", body.analysis_id)
+        analysis = get_or_404(db, Analysis, body.analysis_id, "analysis")
         ids = list(analysis.params["episode_ids"])
         radii = tuple(analysis.params["radii"])
         wins = sum(1 for d in data.demonstrations_by_ids(db, ids) if d.success)

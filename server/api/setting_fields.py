@@ -10,12 +10,22 @@ from __future__ import annotations
 from types import GenericAlias
 from typing import Annotated, Any, Literal
 
-from pydantic import Field
+from pydantic import BeforeValidator, Field
 
 from demoshape.core.settings_spec import Spec
 
 ENUM_DESCRIPTIONS = "x-enum-descriptions"
 """Schema keyword (as openapi-generator reads it) with one description per ``enum`` value, in order."""
+
+
+def _not_a_bool(value: Any) -> Any:
+    if isinstance(value, bool):
+        raise ValueError("a number, not true or false")
+    return value
+
+
+NUMBER_NOT_BOOL = BeforeValidator(_not_a_bool)
+"""pydantic reads JSON true/false as 1/0 for a number; a setting's number must be a JSON number."""
 
 
 def choice_type(values: tuple[str, ...], descriptions: tuple[str, ...] | None = None) -> Any:
@@ -34,6 +44,8 @@ def field(spec: Spec, *, optional: bool = False, description: str | None = None,
     b = spec.server_bounds
     text = description or help_text(spec)
     one = item if item is not None else choice_type(spec.choices) if spec.choices else spec.item_type
+    if one in (int, float):
+        one = Annotated[one, NUMBER_NOT_BOOL]
     if spec.is_tuple:
         annotation: Any = GenericAlias(list, (Annotated[one, Field(ge=b.ge, gt=b.gt, le=b.le, lt=b.lt)],))
         default = None if optional else list(spec.default)

@@ -134,6 +134,21 @@ def test_the_same_idempotency_key_gives_the_same_job(client: TestClient) -> None
     [
         ("/api/runs", {"runs": 0}, 422, "invalid_request", "body.runs: Input should be greater than or equal to 1"),
         ("/api/runs", {"alpha": 0}, 422, "invalid_request", "body.alpha: Input should be greater than 0"),
+        ("/api/runs", {"runs": True}, 422, "invalid_request", "body.runs: Value error, a number, not true or false"),
+        (
+            "/api/analyses",
+            {"radii": [2, False]},
+            422,
+            "invalid_request",
+            "body.radii.1: Value error, a number, not true or false",
+        ),
+        (
+            "/api/analyses",
+            {"filter": {"min_length": True}},
+            422,
+            "invalid_request",
+            "body.filter.min_length: Value error, a number, not true or false",
+        ),
         ("/api/runs", {"conditions": []}, 422, "invalid_request", None),
         ("/api/runs", {"conditions": ["teleport"]}, 422, "invalid_request", None),
         ("/api/runs", {"maze": "nowhere"}, 422, "invalid_request", None),

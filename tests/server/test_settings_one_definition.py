@@ -137,11 +137,12 @@ def test_the_dataclasses_refuse_values_outside_their_bounds() -> None:
             integer = spec.item_type is int
             for value, allowed in _cases(spec.bounds, integer):
                 given = (int(value) if integer else value,) if spec.is_tuple else int(value) if integer else value
+                kwargs: dict[str, Any] = {spec.name: given}
                 if allowed:
-                    cls(**{spec.name: given})
+                    cls(**kwargs)
                 else:
                     with pytest.raises(ValueError, match=spec.name):
-                        cls(**{spec.name: given})
+                        cls(**kwargs)
     with pytest.raises(ValueError, match="conditions"):
         StudyConfig(conditions=("none", "nope"))
     with pytest.raises(ValueError, match="radii"):

@@ -11,22 +11,20 @@ from typing import Annotated, Any
 from fastapi import APIRouter, Query
 from fastapi.responses import JSONResponse
 
-from demoshape.server.api.deps import DbDep, Researcher
+from demoshape.server.api.deps import DbDep, Researcher, get_or_404
 from demoshape.server.api.job_documents import analysis_document, job_document
 from demoshape.server.api.job_requests import (
-    MAX_ID,
-    Id,
     IdempotencyKey,
     existing,
-    found,
     request_hash,
     submission_responses,
 )
 from demoshape.server.api.job_schemas import AnalysisIn, AnalysisList, AnalysisOut, JobOut
-from demoshape.server.api.routes.demonstrations import MAX_INT
+from demoshape.server.api.types import MAX_INT, Id
 from demoshape.server.errors import ApiError, responses
 from demoshape.server.jobs import work
 from demoshape.storage import data, jobs
+from demoshape.storage.models import Analysis
 
 router = APIRouter(tags=["jobs"], dependencies=[Researcher])
 
@@ -71,7 +69,6 @@ def submit_analysis(body: AnalysisIn, db: DbDep, idempotency_key: IdempotencyKey
         job_id=job_id,
     )
     analysis.job_id = job.id
-    db.commit()
     return JSONResponse(job_document(job), 202)
 
 
@@ -100,5 +97,5 @@ def list_analyses(
     summary="An analysis: its demonstrations, counts, beacons, L and R^2",
 )
 def get_analysis(analysis_id: Id, db: DbDep) -> Any:
-    row = found(jobs.get_analysis(db, analysis_id) if len(analysis_id) <= MAX_ID else None, "analysis", analysis_id)
+    row = get_or_404(db, Analysis, analysis_id, "analysis")
     return analysis_document(row, jobs.get_job(db, row.job_id) if row.job_id else None, True)

@@ -25,9 +25,7 @@ from demoshape.server.api.routes.demonstration_models import (
     GameOut,
     Imported,
 )
-from demoshape.server.api.types import MAX_INT as MAX_INT  # re-exported until routes/jobs.py imports types
-from demoshape.server.api.types import MAX_PAGE, Offset, Source, Text
-from demoshape.server.api.types import NO_NUL as NO_NUL
+from demoshape.server.api.types import MAX_INT, MAX_PAGE, NO_NUL, Offset, Source, Text
 from demoshape.server.errors import ApiError, responses
 from demoshape.storage import data
 from demoshape.storage.models import EpisodeRecord, GameRecord
@@ -311,7 +309,7 @@ def delete_demonstration(episode_id: EpisodeId, db: DbDep) -> Deleted:
 @router.get("/games/{game_id}", response_model=GameOut, responses=responses(404))
 def get_game(game_id: GameId, db: DbDep) -> GameOut:
     """A game's seed, physics, input log and how it ended."""
-    g = get_or_404(db, GameRecord, game_id, "game")
+    g = get_or_404(db, GameRecord, game_id, "game", shown=None)
     return GameOut.model_validate(
         {
             "game_id": g.id,

@@ -9,14 +9,13 @@ from typing import Annotated, Any
 
 from fastapi import APIRouter, Query
 
-from demoshape.server.api.deps import DbDep, Researcher
+from demoshape.server.api.deps import DbDep, Researcher, get_or_404
 from demoshape.server.api.job_documents import job_document
-from demoshape.server.api.job_requests import MAX_ID, Id, found
-from demoshape.server.api.job_schemas import JobKind, JobList, JobOut, JobStatus
-from demoshape.server.api.routes.demonstrations import MAX_INT
+from demoshape.server.api.job_schemas import JobList, JobOut
+from demoshape.server.api.types import MAX_INT, Id
 from demoshape.server.errors import responses
 from demoshape.storage import jobs
-from demoshape.storage.models import Job
+from demoshape.storage.models import Job, JobKind, JobStatus
 
 __all__ = ["Id", "router"]  # Id: server/dashboard.py takes its path ids from here
 
@@ -42,7 +41,7 @@ def list_jobs(
 
 
 def _job(db: DbDep, job_id: str) -> Job:
-    return found(jobs.get_job(db, job_id) if len(job_id) <= MAX_ID else None, "job", job_id)
+    return get_or_404(db, Job, job_id, "job")
 
 
 @router.get(
@@ -66,6 +65,5 @@ def get_job(job_id: Id, db: DbDep) -> Any:
 def cancel_job(job_id: Id, db: DbDep) -> Any:
     _job(db, job_id)
     job = jobs.request_cancel(db, job_id)
-    db.commit()
     assert job is not None
     return job_document(job)

@@ -11,20 +11,17 @@ from typing import Annotated, Any
 from fastapi import APIRouter, Query
 from fastapi.responses import JSONResponse
 
-from demoshape.server.api.deps import DbDep, Researcher
+from demoshape.server.api.deps import DbDep, Researcher, get_or_404
 from demoshape.server.api.job_documents import job_document, run_document
 from demoshape.server.api.job_requests import (
-    MAX_ID,
-    Id,
     IdempotencyKey,
     existing,
-    found,
     request_hash,
     submission_responses,
 )
 from demoshape.server.api.job_schemas import JobOut, ResultsDocument, RunIn, RunList, RunOut
-from demoshape.server.api.routes.demonstrations import MAX_INT
 from demoshape.server.api.run_config import run_config
+from demoshape.server.api.types import MAX_INT, Id
 from demoshape.server.errors import ApiError, responses
 from demoshape.server.jobs import work
 from demoshape.storage import jobs
@@ -62,7 +59,6 @@ def submit_run(body: RunIn, db: DbDep, idempotency_key: IdempotencyKey = None) -
     params["target_id"] = run.id
     job = jobs.create_job(db, kind="run", params=params, total=work.run_units(config), idempotency_key=idempotency_key)
     run.job_id = job.id
-    db.commit()
     return JSONResponse(job_document(job), 202)
 
 
@@ -81,7 +77,7 @@ def list_runs(
 
 
 def _run(db: DbDep, run_id: str) -> Run:
-    return found(jobs.get_run(db, run_id) if len(run_id) <= MAX_ID else None, "run", run_id)
+    return get_or_404(db, Run, run_id, "run")
 
 
 @router.get(
