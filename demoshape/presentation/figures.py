@@ -13,8 +13,6 @@ from typing import Any
 import numpy as np
 import plotly.graph_objects as go
 
-from demoshape.core.maze import ACTION_ARROWS
-
 PALETTE = (
     "#1f77b4",
     "#d62728",
@@ -29,100 +27,11 @@ PALETTE = (
     "#393b79",
     "#637939",
 )
-_KIND_CODE = {".": 0, "C": 1, "W": 2}
 
 
 def _rgba(hex_colour: str, alpha: float) -> str:
     r, g, b = (int(hex_colour[i : i + 2], 16) for i in (1, 3, 5))
     return f"rgba({r},{g},{b},{alpha})"
-
-
-def maze_policy(results: dict[str, Any], condition: str, max_arrows: int = 4000) -> go.Figure:
-    """Fig. 3: cells (free, cliff, wall), the greedy action of every open cell, beacons, start and goal."""
-    maze = results["maze"]
-    cond = next(c for c in results["conditions"] if c["name"] == condition)
-    grid = maze["layout"]
-    rows, cols = maze["rows"], maze["cols"]
-    kinds = np.array([[_KIND_CODE.get(ch, 0) for ch in line] for line in grid])
-    fig = go.Figure(
-        go.Heatmap(
-            z=kinds,
-            colorscale=[[0, "#f4f4f4"], [0.5, "#6baed6"], [1, "#404040"]],
-            zmin=0,
-            zmax=2,
-            showscale=False,
-            hoverinfo="skip",
-        )
-    )
-    policy = np.asarray(cond["greedy_policy"]).reshape(rows, cols)
-    rr, cc = np.nonzero(kinds == 0)
-    if len(rr) <= max_arrows:
-        arrows = [ACTION_ARROWS[policy[r, c]] for r, c in zip(rr, cc, strict=True)]
-        fig.add_trace(
-            go.Scatter(
-                x=cc,
-                y=rr,
-                mode="text",
-                text=arrows,
-                textfont={"size": 9, "color": "#555"},
-                hoverinfo="skip",
-                name="greedy action",
-            )
-        )
-    beacons = np.asarray(maze["beacons"])
-    fig.add_trace(
-        go.Scatter(
-            x=beacons[:, 1],
-            y=beacons[:, 0],
-            mode="markers+text",
-            name="beacons",
-            text=[str(i + 1) for i in range(len(beacons))],
-            textposition="top center",
-            marker={"symbol": "star", "size": 16, "color": "gold", "line": {"width": 1}},
-        )
-    )
-    fig.add_trace(
-        go.Scatter(
-            x=[maze["start"][1]],
-            y=[maze["start"][0]],
-            mode="markers",
-            name="start",
-            marker={"symbol": "x", "size": 14, "color": "green"},
-        )
-    )
-    fig.add_trace(
-        go.Scatter(
-            x=[maze["goal"][1]],
-            y=[maze["goal"][0]],
-            mode="markers",
-            name="goal",
-            marker={"symbol": "circle", "size": 16, "color": "green"},
-        )
-    )
-    fig.update_yaxes(autorange="reversed", scaleanchor="x", title="row", constrain="domain")
-    fig.update_xaxes(title="column", constrain="domain")
-    fig.update_layout(
-        title=f"Fig. 3 - greedy policy after learning ({condition})",
-        height=640,
-        legend={"orientation": "h", "y": -0.12},
-        meta={"aspect": rows / cols},
-    )
-    return fig
-
-
-def maze_values(results: dict[str, Any], condition: str, which: str = "state_value") -> go.Figure:
-    """A value heatmap over the maze: the learnt max Q (``state_value``) or the transferred V (``initial_value``)."""
-    maze = results["maze"]
-    cond = next(c for c in results["conditions"] if c["name"] == condition)
-    values = cond.get(which)
-    if values is None:
-        values = [0.0] * (maze["rows"] * maze["cols"])
-    z = np.asarray(values, dtype=float).reshape(maze["rows"], maze["cols"])
-    fig = go.Figure(go.Heatmap(z=z, colorscale="Viridis", colorbar={"title": "value"}))
-    fig.update_yaxes(autorange="reversed", scaleanchor="x")
-    label = "transferred V" if which == "initial_value" else "max_a Q after learning"
-    fig.update_layout(title=f"{label} ({condition})", height=560)
-    return fig
 
 
 def trajectories(demos: Sequence[dict[str, Any]], limit: int = 30) -> go.Figure:
@@ -353,63 +262,6 @@ def model_fit(radii: dict[str, dict[str, Any]]) -> go.Figure:
         col=2,
     )
     fig.update_layout(title="L: n ~ b0 + sum b_j d_j (eq. 11), per counting radius", barmode="group", height=440)
-    return fig
-
-
-def maze_value_map(maze: dict[str, Any], values: Sequence[float], title: str) -> go.Figure:
-    """A value per open cell of a maze (walls and cliffs left blank), with beacons, start and goal."""
-    rows, cols = maze["rows"], maze["cols"]
-    kinds = np.array([[_KIND_CODE.get(ch, 0) for ch in line] for line in maze["layout"]])
-    z = np.asarray(values, dtype=float).reshape(rows, cols).copy()
-    z[kinds != 0] = np.nan
-    fig = go.Figure(
-        go.Heatmap(
-            z=z,
-            colorscale="Viridis",
-            colorbar={"title": "V"},
-            name="V",
-            hovertemplate="row %{y}, column %{x}: %{z:.3f}<extra></extra>",
-        )
-    )
-    beacons = np.asarray(maze["beacons"])
-    fig.add_trace(
-        go.Scatter(
-            x=beacons[:, 1],
-            y=beacons[:, 0],
-            mode="markers+text",
-            name="beacons",
-            text=[str(i + 1) for i in range(len(beacons))],
-            textposition="top center",
-            marker={"symbol": "star", "size": 14, "color": "gold", "line": {"width": 1}},
-        )
-    )
-    fig.add_trace(
-        go.Scatter(
-            x=[maze["start"][1]],
-            y=[maze["start"][0]],
-            mode="markers",
-            name="start",
-            marker={"symbol": "x", "size": 12, "color": "#d62728"},
-        )
-    )
-    fig.add_trace(
-        go.Scatter(
-            x=[maze["goal"][1]],
-            y=[maze["goal"][0]],
-            mode="markers",
-            name="goal",
-            marker={"symbol": "circle", "size": 14, "color": "#d62728"},
-        )
-    )
-    fig.update_yaxes(autorange="reversed", scaleanchor="x", title="row", constrain="domain")
-    fig.update_xaxes(title="column", constrain="domain")
-    fig.update_layout(
-        title=title,
-        height=560,
-        plot_bgcolor="#404040",
-        legend={"orientation": "h", "y": -0.12},
-        meta={"aspect": rows / cols},
-    )
     return fig
 
 

@@ -8,7 +8,7 @@ from typing import Any
 
 import plotly.io as pio
 
-from demoshape.presentation import figures
+from demoshape.presentation import figures, maze_figures
 
 
 def _fmt(x: float | None) -> str:
@@ -82,9 +82,9 @@ def build(results: dict[str, Any], demos: Sequence[dict[str, Any]], analyses: Se
         figures.learning_curves(results, fig7, "Fig. 7 - counting radius"),
         figures.learning_curves(results, controls, "Controls - where the gain comes from"),
         figures.learning_curves(results, list(dict.fromkeys(fig6 + controls)), "Steps per episode", what="steps"),
-        figures.maze_policy(results, transfer),
-        figures.maze_policy(results, "none") if "none" in names else None,
-        figures.maze_values(results, transfer, "initial_value"),
+        maze_figures.maze_policy(results, transfer),
+        maze_figures.maze_policy(results, "none") if "none" in names else None,
+        maze_figures.maze_values(results, transfer, "initial_value"),
         figures.trajectories(demos),
     ]
     figs += [figures.visit_counts(a) for a in analyses]

@@ -14,7 +14,7 @@ from demoshape.core import maze as maze_mod
 from demoshape.core.analysis import analyze
 from demoshape.core.transfer import ValueScale, maze_values
 from demoshape.core.value_model import LinearValueModel
-from demoshape.presentation import figures
+from demoshape.presentation import figures, maze_figures
 from demoshape.server.api.deps import DbDep
 from demoshape.server.api.types import NO_NUL, Id, Source
 from demoshape.server.dashboard.stored import (
@@ -176,7 +176,7 @@ def analysis_values(
     m = maze_mod.load(maze)
     model = LinearValueModel(np.asarray(a["coefficients"], dtype=float), float(a["r2"]))
     values = maze_values(m, model, ValueScale(scale=scale, offset=offset))
-    fig = figures.maze_value_map(
+    fig = maze_figures.maze_value_map(
         _maze_doc(m),
         values.tolist(),
         f"V from L (r = {a['radius']:g}) over {maze}, scaled to [{offset:g}, {offset + scale:g}]",
@@ -217,7 +217,7 @@ def run_policy(
     run_id: Id, db: DbDep, condition: Annotated[str | None, Query(max_length=200, pattern=NO_NUL)] = None
 ) -> Figure:
     results = run_results(db, run_id)
-    return figures.to_json(figures.maze_policy(results, pick_condition(results, condition)))
+    return figures.to_json(maze_figures.maze_policy(results, pick_condition(results, condition)))
 
 
 @router.get(
@@ -238,7 +238,7 @@ def run_values(
     label = "transferred V" if which == "initial_value" else "max_a Q after learning"
     if values is None:
         raise ApiError(404, "no_values", f"condition {name!r} starts from no transferred V")
-    fig = figures.maze_value_map(results["maze"], values, f"{label} ({name})")
+    fig = maze_figures.maze_value_map(results["maze"], values, f"{label} ({name})")
     return figures.to_json(fig)
 
 
