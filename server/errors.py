@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import logging
+import re
 from typing import Any
 
 from fastapi import FastAPI, Request
@@ -75,12 +76,32 @@ _METHODS = ("DELETE", "GET", "HEAD", "OPTIONS", "PATCH", "POST", "PUT")
 
 
 def _allowed_methods(request: Request) -> list[str]:
-    """Every method some route allows on this path (Starlette's own 405 names only the first such route).
+    """The methods of the resource the path names (Starlette's own 405 names only the first such route).
 
-    Asks each route whether it fully matches the request with another method, so routes nested in included
-    routers answer too; mounts (the static pages) match any method and are left out."""
+    The resource is the first documented path template that matches, as a client reading ``/openapi.json``
+    resolves it: ``/api/demonstrations/export.jsonl`` is the export (GET), not ``{episode_id}`` (GET, DELETE).
+    Paths the schema does not document (``/docs``) ask each route, nested routers included."""
+    path = request.url.path
+    for template, methods in _documented(request.app):
+        if template.fullmatch(path):
+            return methods
     routes = [r for r in request.app.router.routes if not isinstance(r, Mount)]
     return [m for m in _METHODS if any(r.matches({**request.scope, "method": m})[0] == Match.FULL for r in routes)]
+
+
+def _documented(app: FastAPI) -> list[tuple[re.Pattern[str], list[str]]]:
+    cached: list[tuple[re.Pattern[str], list[str]]] | None = getattr(app.state, "documented_paths", None)
+    if cached is None:
+        cached = []
+        for template, operations in app.openapi().get("paths", {}).items():
+            parts = re.split(r"(\{[^}]+\})", template)
+            regex = "".join(
+                (".+" if p.endswith(":path}") else "[^/]+") if p.startswith("{") else re.escape(p) for p in parts
+            )
+            methods = sorted(m.upper() for m in operations if m.upper() in _METHODS)
+            cached.append((re.compile(regex), methods))
+        app.state.documented_paths = cached
+    return cached
 
 
 def install(app: FastAPI) -> None:

@@ -37,7 +37,7 @@ class DemoFilterIn(BaseModel):
     success: bool | None = Field(True, description="analyses count successful episodes: the default")
     since: datetime | None = None
     until: datetime | None = None
-    min_length: Annotated[int, setting_fields.NUMBER_NOT_BOOL] | None = Field(None, ge=0, le=MAX_INT)
+    min_length: Annotated[int, Field(ge=0, le=MAX_INT), setting_fields.NUMBER_NOT_BOOL] | None = None
 
 
 _AnalysisFields: Any = create_model(

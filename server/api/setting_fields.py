@@ -44,12 +44,15 @@ def field(spec: Spec, *, optional: bool = False, description: str | None = None,
     b = spec.server_bounds
     text = description or help_text(spec)
     one = item if item is not None else choice_type(spec.choices) if spec.choices else spec.item_type
-    if one in (int, float):
-        one = Annotated[one, NUMBER_NOT_BOOL]
+    checks = (NUMBER_NOT_BOOL,) if one in (int, float) else ()  # after the bounds, or the schema loses them
     if spec.is_tuple:
-        annotation: Any = GenericAlias(list, (Annotated[one, Field(ge=b.ge, gt=b.gt, le=b.le, lt=b.lt)],))
+        annotation: Any = GenericAlias(list, (Annotated[one, Field(ge=b.ge, gt=b.gt, le=b.le, lt=b.lt), *checks],))
         default = None if optional else list(spec.default)
         info = Field(default, description=text, min_length=spec.min_items, max_length=spec.server_max_items)
+    elif checks:  # the bounds go beside the check, inside the type, so that an optional number keeps them
+        annotation = Annotated[one, Field(ge=b.ge, gt=b.gt, le=b.le, lt=b.lt), *checks]
+        default = None if optional else spec.default
+        info = Field(default, description=text)
     else:
         annotation = one
         default = None if optional else spec.default

@@ -28,7 +28,8 @@ from tests.support.live import LiveServer
 EXAMPLES = 60
 """Hypothesis examples per operation and run (every operation of the schema x 2 auth modes x 2 backends)."""
 
-schema = schemathesis.openapi.from_dict(create_app(Settings()).openapi())
+OPENAPI = create_app(Settings()).openapi()
+schema = schemathesis.openapi.from_dict(OPENAPI)
 CALLS: Counter[str] = Counter()
 
 
@@ -68,9 +69,15 @@ def _sent_query_is_valid(case: Any, url: str) -> bool:
     if any(p.get("required") and n not in names for n, p in declared.items()):
         return False
     return all(
-        any(Draft202012Validator(declared[k].get("schema", {})).is_valid(v) for v in _as_received(text))
+        any(_validator(declared[k].get("schema", {})).is_valid(v) for v in _as_received(text))
         for k, text in sent
     )
+
+
+def _validator(param_schema: dict[str, Any]) -> Draft202012Validator:
+    """A validator of one parameter's schema whose ``#/components/...`` references (an enum such as a job status)
+    resolve against the app's OpenAPI document."""
+    return Draft202012Validator({**param_schema, "components": OPENAPI.get("components", {})})
 
 
 def _excluded(case: Any, sent_url: str | None = None) -> list[Any]:
