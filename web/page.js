@@ -49,6 +49,7 @@ export const app = {
   tickRate: 30,
   buffer: new StateBuffer(1000 / 30),
   game: null, // {game_id, seed, tubes: Map k -> [k, right, middle], state, over, overAt}
+  restartAfter: 0, // performance.now() before which a key does not start the next game (the restart lock)
   lastOver: null,
   best: 0,
   overlay: false,

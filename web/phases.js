@@ -14,6 +14,8 @@ import { setBeacons } from "./render.js";
 import { scheduleReconnect, send, startPings } from "./socket.js";
 
 const RESTART_LOCK_MS = 600; // after a crash, keys mashed in panic do not start the next game at once
+// The lock runs from the later of the crash and the Game over card: on a slow machine or network the card can
+// come more than the lock after the crash, and a key pressed as it appears would otherwise start a game.
 const RESUME_COUNTDOWN = 3;
 const RESUME_STEP_MS = 450;
 
@@ -134,6 +136,7 @@ function onOver(msg, now) {
     g.over = true;
     g.overAt = g.overAt || now;
   }
+  app.restartAfter = Math.max(g && g.game_id === msg.game_id ? g.overAt : 0, now) + RESTART_LOCK_MS;
   app.gamesInFlight.delete(msg.game_id);
   app.lastOver = msg;
   const score = msg.successes;
@@ -179,7 +182,7 @@ export function press() {
       startGame();
       break;
     case "over":
-      if (app.game && now - app.game.overAt < RESTART_LOCK_MS) return;
+      if (now < app.restartAfter) return;
       startGame();
       break;
     case "playing":
