@@ -88,13 +88,19 @@ def blocks(maze: Maze, condition: Condition, settings: LearningSettings, runs_pe
     ]
 
 
+def generator_states(settings: LearningSettings, first: int = 0, count: int | None = None) -> np.ndarray:
+    """The generator states runs ``first .. first + count - 1`` start from (all runs when ``count`` is None)."""
+    count = settings.runs - first if count is None else count
+    return qlearning.seed_states(settings.seed, first + count)[first:].copy()
+
+
 def run_block(block: RunBlock, progress: Progress | None = None, parallel: bool = True) -> BlockResult:
     """Learn the block's runs, episode block by episode block; ``progress`` counts run-episodes of the block."""
     maze, settings = block.maze, block.settings
     nxt, rew, terminal = maze.tables()
     start = start_for(block.condition.kind, maze, block.condition.values, settings.gamma)
     q = np.repeat(start.q[None, :, :], block.count, axis=0)
-    rng = qlearning.seed_states(settings.seed, block.first + block.count)[block.first :].copy()
+    rng = generator_states(settings, block.first, block.count)
     returns = np.zeros((block.count, settings.episodes))
     steps = np.zeros((block.count, settings.episodes), dtype=np.int64)
     began = time.perf_counter()

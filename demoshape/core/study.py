@@ -29,11 +29,13 @@ from demoshape.core.experiment import (
     Progress,
     RunBlock,
     blocks,
+    generator_states,
     merge,
     run_block,
 )
 from demoshape.core.flappy import Physics
 from demoshape.core.maze import Maze
+from demoshape.core.results_format import FORMAT_VERSION, per_run_document
 from demoshape.core.transfer import maze_values
 
 StudyProgress = Callable[[str, int, int], None]
@@ -151,8 +153,13 @@ def _finite_or_none(values: np.ndarray) -> list[float | None]:
     return [None if not np.isfinite(v) else float(v) for v in values]
 
 
-def condition_document(c: ConditionResult, baseline: ConditionResult | None) -> dict[str, Any]:
-    """One condition's curves, totals and policy as JSON; with a baseline, where it beats it (per episode)."""
+def condition_document(
+    c: ConditionResult, baseline: ConditionResult | None, rng_state: np.ndarray | None = None
+) -> dict[str, Any]:
+    """One condition's curves, totals and policy as JSON; with a baseline, where it beats it (per episode).
+
+    With ``rng_state`` (the runs' start states) it keeps every run too (``per_run``, format 2).
+    """
     curve = statistics.curve(c.returns)
     totals = c.returns.sum(axis=1)
     total_curve = statistics.curve(totals[:, None])
@@ -182,6 +189,8 @@ def condition_document(c: ConditionResult, baseline: ConditionResult | None) -> 
     }
     if baseline is not None and baseline is not c:
         doc["vs_none"] = statistics.compare(c.returns, baseline.returns)
+    if rng_state is not None:
+        doc["per_run"] = per_run_document(c.returns, c.steps, rng_state)
     return doc
 
 
@@ -205,7 +214,9 @@ def results_document(result: StudyResult) -> dict[str, Any]:
             }
         )
     m = result.maze
+    rng_state = generator_states(result.config.learning)
     return {
+        "format_version": FORMAT_VERSION,
         "config": result.config.to_dict(),
         "maze": {
             "name": m.name,
@@ -223,7 +234,7 @@ def results_document(result: StudyResult) -> dict[str, Any]:
             "episode_ids": [d.episode_id for d in result.demos],
         },
         "analyses": analyses,
-        "conditions": [condition_document(c, baseline) for c in result.conditions],
+        "conditions": [condition_document(c, baseline, rng_state) for c in result.conditions],
         "timing": {
             "wall_s": result.wall_s,
             "learning_s": learn_s,
