@@ -138,5 +138,10 @@ def plan(config: StudyConfig) -> tuple[list[tuple[int, float]], list[tuple[str, 
             wanted.append((f"{kind} d={d7} r={r6:g}", kind, d7, r6))
     if "reward-only" in kinds:
         wanted.append(("reward-only", "reward-only", None, None))
+    if "init-v" in kinds:
+        wanted.append((f"init-v d={d7} r={r6:g}", "init-v", d7, r6))
+    for kind in ("oracle-shape", "oracle-q"):
+        if kind in kinds:
+            wanted.append((kind, kind, None, None))
     analyses = list(dict.fromkeys((d, r) for _, k, d, r in wanted if d is not None and r is not None))
     return analyses, wanted

@@ -1,9 +1,10 @@
 """The paper's whole experiment as one study: demonstrations -> analyses -> conditions -> results.
 
 Fig. 6 sweeps the number of demonstrations (``init`` at ``fig6_radius``), Fig. 7 the counting radius (``init``
-with ``fig7_demos`` demonstrations, plus ``rl-value``). ``shaping`` and the controls ``reward-only`` and
-``flat`` use the Fig. 6 radius and the Fig. 7 demonstration count. Every condition is compared with ``none``
-episode by episode. The result is the ``results.json`` document of ``docs/formats.md``.
+with ``fig7_demos`` demonstrations, plus ``rl-value``). ``shaping``, its twin ``init-v`` and the control ``flat``
+use the Fig. 6 radius and the Fig. 7 demonstration count; ``reward-only`` and the oracles (``oracle-shape``,
+``oracle-q``: the solved maze) run once per study, needing no demonstrations. Every condition is compared with
+``none`` episode by episode. The result is the ``results.json`` document of ``docs/formats.md``.
 """
 
 from __future__ import annotations
@@ -36,7 +37,7 @@ from demoshape.core.experiment import (
 from demoshape.core.flappy import Physics
 from demoshape.core.maze import Maze
 from demoshape.core.results_format import FORMAT_VERSION, per_run_document
-from demoshape.core.transfer import maze_values
+from demoshape.core.transfer import condition_values
 
 StudyProgress = Callable[[str, int, int], None]
 """Called with (what is running, units done, units in all); units are run-episodes."""
@@ -134,7 +135,7 @@ def run_study(
             model = rl.model
         elif d is not None and r is not None:
             model = analyses[(d, r)].model
-        values = maze_values(maze, model, config.value_scale) if model is not None else None
+        values = condition_values(kind, maze, model, config.value_scale, config.learning.gamma)
         cond = Condition(name, kind, d, r, values)
 
         def tick(done: int, _all: int, name: str = name, base: int = finished) -> None:

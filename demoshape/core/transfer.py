@@ -17,6 +17,7 @@ import numpy as np
 
 from demoshape.core.maze import Maze
 from demoshape.core.settings_spec import Bounds, check, setting
+from demoshape.core.value_iteration import optimal_values
 from demoshape.core.value_model import LinearValueModel
 
 
@@ -31,6 +32,8 @@ class ConditionKind:
     """V comes from a fitted L."""
     needs_demonstrations: bool
     """That L is fitted to the demonstrations' visit counts."""
+    oracle: bool = False
+    """Starts from the solved target task (value iteration on its transition table): a reference, not a transfer."""
 
 
 CONDITION_KINDS = (
@@ -47,11 +50,32 @@ CONDITION_KINDS = (
         True,
         True,
     ),
+    ConditionKind(
+        "init-v",
+        "Q(s, a) = V(s), V as shaping's phi: the same learning as shaping, run by run (Wiewiora 2003; a control).",
+        True,
+        True,
+    ),
+    ConditionKind(
+        "oracle-shape",
+        "eq. 13 with V = V* (value iteration on the maze) rescaled as V is: the true shape at V's scale (a reference).",
+        False,
+        False,
+        oracle=True,
+    ),
+    ConditionKind(
+        "oracle-q",
+        "Q = Q* (value iteration on the maze): the ceiling of any initialisation (a reference).",
+        False,
+        False,
+        oracle=True,
+    ),
 )
-"""The registry of condition kinds, in the order studies run and list them."""
+"""The registry of condition kinds, in the order the run form lists them (a study's order is ``plan``'s)."""
 KINDS = tuple(k.name for k in CONDITION_KINDS)
 NEEDS_MODEL = tuple(k.name for k in CONDITION_KINDS if k.needs_model)
 NEEDS_DEMONSTRATIONS = tuple(k.name for k in CONDITION_KINDS if k.needs_demonstrations)
+ORACLES = tuple(k.name for k in CONDITION_KINDS if k.oracle)
 
 
 @dataclass(frozen=True)
@@ -69,13 +93,31 @@ class ValueScale:
         check(self)
 
 
-def maze_values(maze: Maze, model: LinearValueModel, value_scale: ValueScale) -> np.ndarray:
-    """V for every maze state (walls and cliffs included, as L reads them), rescaled over the open cells."""
-    raw = model.predict(maze.agent_space.readings(maze.cell_centres()))
-    open_ = maze.open_cells()
+def rescaled(raw: np.ndarray, open_: np.ndarray, value_scale: ValueScale) -> np.ndarray:
+    """``raw`` stretched so that the open cells span ``[offset, offset + scale]`` (the rest follows linearly)."""
     lo, hi = float(raw[open_].min()), float(raw[open_].max())
     unit = (raw - lo) / (hi - lo) if hi > lo else np.zeros_like(raw)
     return value_scale.offset + value_scale.scale * unit
+
+
+def maze_values(maze: Maze, model: LinearValueModel, value_scale: ValueScale) -> np.ndarray:
+    """V for every maze state (walls and cliffs included, as L reads them), rescaled over the open cells."""
+    raw = model.predict(maze.agent_space.readings(maze.cell_centres()))
+    return rescaled(raw, maze.open_cells(), value_scale)
+
+
+def condition_values(
+    kind: str, maze: Maze, model: LinearValueModel | None, value_scale: ValueScale, gamma: float
+) -> np.ndarray | None:
+    """The V a condition transfers: L's (rescaled) for the transfer kinds, V* for the oracles, else None.
+
+    ``oracle-shape`` rescales V* exactly as :func:`maze_values` rescales L's prediction, so it differs from
+    ``init`` only in the shape of V; ``oracle-q`` keeps V* as it is, so eq. 13 gives Q* itself.
+    """
+    if kind in ORACLES:
+        optimum = optimal_values(*maze.tables(), gamma)
+        return rescaled(optimum, maze.open_cells(), value_scale) if kind == "oracle-shape" else optimum
+    return maze_values(maze, model, value_scale) if model is not None else None
 
 
 def initial_q(nxt: np.ndarray, rew: np.ndarray, terminal: np.ndarray, values: np.ndarray, gamma: float) -> np.ndarray:
@@ -103,10 +145,14 @@ def start_for(kind: str, maze: Maze, values: np.ndarray | None, gamma: float) ->
         raise ValueError(f"unknown condition {kind!r}; expected one of {list(KINDS)}")
     if values is None:
         raise ValueError(f"condition {kind!r} needs transferred values")
+    phi = np.where(terminal, 0.0, values)
     if kind == "shaping":
-        phi = np.where(terminal, 0.0, values)
         return Start(np.zeros_like(rew), phi)
+    if kind == "init-v":
+        # Q0(s, a) = phi(s): Q - Q0 then follows shaping's Q step for step (Wiewiora 2003)
+        return Start(np.repeat(phi[:, None], rew.shape[1], axis=1), None)
     if kind == "flat":
         level = float(values[maze.open_cells()].mean())
         return Start(initial_q(nxt, rew, terminal, np.full(maze.n_states, level), gamma), None)
+    # init, rl-value, oracle-shape; and oracle-q, whose V is V*: eq. 13 on V* is Q* (one Bellman backup)
     return Start(initial_q(nxt, rew, terminal, values, gamma), None)

@@ -231,8 +231,97 @@ CONDITIONS = {
         ],
         "vs_none": {"better": [1], "worse": [8]},
     },
+    "init-v d=3 r=2": {
+        "mean_return": [
+            -9881.666666666666,
+            -7209.333333333333,
+            -12735.333333333334,
+            -1250.3333333333333,
+            -1904.3333333333333,
+            -3532.0,
+            -2750.6666666666665,
+            -2064.0,
+            -1030.3333333333333,
+            -2283.0,
+        ],
+        "total_return": -44641.0,
+        "greedy_return": [None, None, None],
+        "mean_steps": [
+            7010.666666666667,
+            5955.333333333333,
+            11019.333333333334,
+            1151.3333333333333,
+            1805.3333333333333,
+            3301.0,
+            2519.6666666666665,
+            1833.0,
+            997.3333333333334,
+            2118.0,
+        ],
+        "vs_none": {"better": [1], "worse": []},
+    },
+    "oracle-shape": {
+        "mean_return": [
+            -12101.333333333334,
+            -9687.666666666666,
+            -2183.3333333333335,
+            -3046.3333333333335,
+            -3131.0,
+            -2738.6666666666665,
+            -4721.666666666667,
+            -1480.0,
+            -2495.0,
+            -1646.3333333333333,
+        ],
+        "total_return": -43231.333333333336,
+        "greedy_return": [None, None, None],
+        "mean_steps": [
+            10913.333333333334,
+            8631.666666666666,
+            2018.3333333333333,
+            2848.3333333333335,
+            2867.0,
+            2441.6666666666665,
+            4160.666666666667,
+            1414.0,
+            2297.0,
+            1547.3333333333333,
+        ],
+        "vs_none": {"better": [], "worse": []},
+    },
+    "oracle-q": {
+        "mean_return": [
+            -155.0,
+            -83.0,
+            -88.33333333333333,
+            -85.0,
+            -246.66666666666666,
+            -157.0,
+            -84.66666666666667,
+            -172.33333333333334,
+            -43.0,
+            -130.33333333333334,
+        ],
+        "total_return": -1245.3333333333333,
+        "greedy_return": [-41.0, -41.0, -41.0],
+        "mean_steps": [
+            56.0,
+            50.0,
+            55.333333333333336,
+            52.0,
+            81.66666666666667,
+            58.0,
+            51.666666666666664,
+            73.33333333333333,
+            43.0,
+            64.33333333333333,
+        ],
+        "vs_none": {"better": [1, 8, 10], "worse": []},
+    },
 }
-AGENT_STEPS = 633333
+AGENT_STEPS = 865640
+FORMER_AGENT_STEPS = 633333
+"""Agent steps of the six conditions there were before ``init-v`` and the oracles: unchanged by their coming."""
 OPTIMAL = -41.0
 
 
@@ -245,6 +334,8 @@ def test_the_demonstrations_and_the_maze(doc: dict[str, Any]) -> None:
     assert doc["demonstrations"] == DEMONSTRATIONS
     assert doc["maze"]["optimal_return"] == OPTIMAL
     assert doc["timing"]["agent_steps"] == AGENT_STEPS
+    former = [c for c in doc["conditions"] if c["kind"] not in ("init-v", "oracle-shape", "oracle-q")]
+    assert sum(sum(map(sum, c["per_run"]["steps"])) for c in former) == FORMER_AGENT_STEPS
 
 
 def test_the_coefficients_of_l(doc: dict[str, Any]) -> None:

@@ -8,7 +8,7 @@ import pytest
 from demoshape.core import maze, qlearning
 from demoshape.core.experiment import Condition, LearningSettings, run_condition
 from demoshape.core.maze import parse
-from demoshape.core.transfer import KINDS, initial_q, start_for
+from demoshape.core.transfer import KINDS, ORACLES, ValueScale, condition_values, initial_q, start_for
 
 SMALL = """\
 S....C...
@@ -76,8 +76,11 @@ def _values(m: maze.Maze) -> np.ndarray:
 @pytest.mark.parametrize("kind", KINDS)
 def test_every_condition_learns_the_bfs_optimum_and_never_beats_it(kind: str) -> None:
     m = parse(SMALL)
-    values = None if kind in ("none", "reward-only") else 5 * _values(m)
     settings = LearningSettings(runs=8, episodes=800, epsilon=0.1, seed=2)
+    if kind in ORACLES:  # the solved maze: V* (rescaled for oracle-shape)
+        values = condition_values(kind, m, None, ValueScale(), settings.gamma)
+    else:
+        values = None if kind in ("none", "reward-only") else 5 * _values(m)
     result = run_condition(m, Condition(kind, kind, values=values), settings)
     assert np.all(np.nan_to_num(result.greedy, nan=-np.inf) <= m.optimal_return())
     assert np.all(result.greedy == m.optimal_return())

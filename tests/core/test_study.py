@@ -35,8 +35,22 @@ def test_plan_covers_both_sweeps_without_duplicates() -> None:
         "shaping d=6 r=2",
         "flat d=6 r=2",
         "reward-only",
+        "init-v d=6 r=2",
+        "oracle-shape",
+        "oracle-q",
     ]
     assert analyses == [(3, 2.0), (6, 2.0), (6, 0.0)]
+    # the oracles need no demonstrations, init-v shaping's analysis
+    only = plan(StudyConfig(conditions=("oracle-shape", "oracle-q", "reward-only")))
+    assert only == (
+        [],
+        [
+            ("reward-only", "reward-only", None, None),
+            ("oracle-shape", "oracle-shape", None, None),
+            ("oracle-q", "oracle-q", None, None),
+        ],
+    )
+    assert plan(StudyConfig(conditions=("init-v",), demos=(7,), fig6_radius=5.0, radii=(5.0,)))[0] == [(7, 5.0)]
 
 
 def test_study_document_has_the_documented_shape() -> None:
@@ -200,13 +214,13 @@ def test_episode_ranges() -> None:
 def test_config_round_trips_through_its_document() -> None:
     again = StudyConfig.from_dict(json.loads(json.dumps(SMALL.to_dict())))
     assert again.to_dict() == SMALL.to_dict()
-    assert again.units == 8 * 6 * 30
+    assert again.units == 11 * 6 * 30  # 11 conditions (plan), 6 runs, 30 episodes
 
 
 def test_partial_results_arrive_after_each_condition() -> None:
     seen: list[int] = []
     run_study(SMALL, on_condition=lambda partial: seen.append(len(partial.conditions)))
-    assert seen == list(range(1, 9))
+    assert seen == list(range(1, 12))
 
 
 def test_a_layout_given_as_text() -> None:
