@@ -92,6 +92,17 @@ def test_a_run_is_queued_followed_and_cancelled(client: TestClient) -> None:
     assert [j["id"] for j in listed["items"]] == [job["id"]] and listed["total"] == 1
 
 
+def test_the_new_condition_kinds_are_accepted_from_the_registry(client: TestClient) -> None:
+    body = {**RUN, "conditions": ["init-v", "oracle-shape", "oracle-q"], "seed": 2}
+    r = _submit(client, "/api/runs", body)
+    assert r.status_code == 202, r.text
+    job = r.json()
+    assert job["total"] == 3 * 2 * 5  # one init-v (shaping's demos and radius), each oracle once; 2 runs x 5
+    run = client.get(f"/api/runs/{_target(job, 'run')}", headers=AUTH).json()
+    assert run["params"]["config"]["conditions"] == ["init-v", "oracle-shape", "oracle-q"]
+    assert client.delete(f"/api/jobs/{job['id']}", headers=AUTH).json()["status"] == "cancelled"
+
+
 def test_an_analysis_records_exactly_which_demonstrations_it_uses(client: TestClient) -> None:
     r = _submit(client, "/api/analyses", {"radii": [0, 2], "name": "six"})
     assert r.status_code == 202
