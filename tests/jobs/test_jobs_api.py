@@ -88,7 +88,7 @@ def test_analysis_then_run_equals_reproduce_with_the_same_demonstrations(server:
 
     seen: list[dict[str, Any]] = []
     job = _submit(server, "/api/runs", {**RUN, "analysis_id": analysis["id"]})
-    assert job["status"] == "queued" and job["total"] == 8 * 6 * 25
+    assert job["status"] == "queued" and job["total"] == 11 * 6 * 25  # the default conditions: 11 here
     final = _wait(server, job["id"], seen=seen)
     assert final["status"] == "succeeded", final["error"]
     _assert_monotone(seen)
