@@ -78,7 +78,7 @@ def test_token_forms_progress_curves_and_compare(page: Page, dash_server: LiveSe
     expect(page.locator("#r-alpha")).to_have_value(f"{learning['alpha'].default:g}")
     checked = page.eval_on_selector_all("input[name=condition]:checked", "els => els.map((e) => e.value)")
     assert checked == list(specs(StudyConfig)["conditions"].default)
-    for kind in ("shaping", "rl-value", "flat"):
+    for kind in ("shaping", "rl-value", "flat", "init-v", "oracle-shape", "oracle-q"):
         page.uncheck(f"input[name=condition][value={kind}]")
     page.select_option("#r-maze", "cliff-walk")
     page.select_option("#r-analysis", index=1)
