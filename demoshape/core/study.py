@@ -1,9 +1,10 @@
 """The paper's whole experiment as one study: demonstrations -> analyses -> conditions -> results.
 
 Fig. 6 sweeps the number of demonstrations (``init`` at ``fig6_radius``), Fig. 7 the counting radius (``init``
-with ``fig7_demos`` demonstrations, plus ``rl-value``). ``shaping`` and the controls ``reward-only`` and
-``flat`` use the Fig. 6 radius and the Fig. 7 demonstration count. Every condition is compared with ``none``
-episode by episode. The result is the ``results.json`` document of ``docs/formats.md``.
+with ``fig7_demos`` demonstrations, plus ``rl-value``). ``shaping``, its twin ``init-v`` and the control ``flat``
+use the Fig. 6 radius and the Fig. 7 demonstration count; ``reward-only`` and the oracles (``oracle-shape``,
+``oracle-q``: the solved maze) run once per study, needing no demonstrations. Every condition is compared with
+``none`` episode by episode. The result is the ``results.json`` document of ``docs/formats.md``.
 """
 
 from __future__ import annotations
@@ -29,12 +30,14 @@ from demoshape.core.experiment import (
     Progress,
     RunBlock,
     blocks,
+    generator_states,
     merge,
     run_block,
 )
 from demoshape.core.flappy import Physics
 from demoshape.core.maze import Maze
-from demoshape.core.transfer import maze_values
+from demoshape.core.results_format import FORMAT_VERSION, per_run_document
+from demoshape.core.transfer import condition_values
 
 StudyProgress = Callable[[str, int, int], None]
 """Called with (what is running, units done, units in all); units are run-episodes."""
@@ -132,7 +135,7 @@ def run_study(
             model = rl.model
         elif d is not None and r is not None:
             model = analyses[(d, r)].model
-        values = maze_values(maze, model, config.value_scale) if model is not None else None
+        values = condition_values(kind, maze, model, config.value_scale, config.learning.gamma)
         cond = Condition(name, kind, d, r, values)
 
         def tick(done: int, _all: int, name: str = name, base: int = finished) -> None:
@@ -151,8 +154,13 @@ def _finite_or_none(values: np.ndarray) -> list[float | None]:
     return [None if not np.isfinite(v) else float(v) for v in values]
 
 
-def condition_document(c: ConditionResult, baseline: ConditionResult | None) -> dict[str, Any]:
-    """One condition's curves, totals and policy as JSON; with a baseline, where it beats it (per episode)."""
+def condition_document(
+    c: ConditionResult, baseline: ConditionResult | None, rng_state: np.ndarray | None = None
+) -> dict[str, Any]:
+    """One condition's curves, totals and policy as JSON; with a baseline, where it beats it (per episode).
+
+    With ``rng_state`` (the runs' start states) it keeps every run too (``per_run``, format 2).
+    """
     curve = statistics.curve(c.returns)
     totals = c.returns.sum(axis=1)
     total_curve = statistics.curve(totals[:, None])
@@ -182,6 +190,8 @@ def condition_document(c: ConditionResult, baseline: ConditionResult | None) -> 
     }
     if baseline is not None and baseline is not c:
         doc["vs_none"] = statistics.compare(c.returns, baseline.returns)
+    if rng_state is not None:
+        doc["per_run"] = per_run_document(c.returns, c.steps, rng_state)
     return doc
 
 
@@ -205,7 +215,9 @@ def results_document(result: StudyResult) -> dict[str, Any]:
             }
         )
     m = result.maze
+    rng_state = generator_states(result.config.learning)
     return {
+        "format_version": FORMAT_VERSION,
         "config": result.config.to_dict(),
         "maze": {
             "name": m.name,
@@ -223,7 +235,7 @@ def results_document(result: StudyResult) -> dict[str, Any]:
             "episode_ids": [d.episode_id for d in result.demos],
         },
         "analyses": analyses,
-        "conditions": [condition_document(c, baseline) for c in result.conditions],
+        "conditions": [condition_document(c, baseline, rng_state) for c in result.conditions],
         "timing": {
             "wall_s": result.wall_s,
             "learning_s": learn_s,
