@@ -27,7 +27,7 @@ def add_commands(sub: argparse._SubParsersAction[Any]) -> None:
         p, LearningSettings, ("seed", "alpha", "gamma", "epsilon"), seed="It also seeds the demonstrator's games."
     )
     setting_flags.add_all(p, ValueScale, ("scale", "offset"))
-    setting_flags.add_all(p, StudyConfig, ("beacon_seed",))
+    setting_flags.add_all(p, StudyConfig, ("beacon_seed", "baseline"))
     p.add_argument("--out", required=True, help="output folder")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(run=_reproduce)

@@ -88,9 +88,23 @@ class StudyConfig:
     """Seeds the demonstrator's games when no demonstrations are given."""
     source_rl_ticks: int = setting(10_000_000, ge=1)
     """Ticks of Q-learning in the source task for ``rl-value``."""
+    baseline: str = setting("")
+    """The condition the transfer scorecard compares every condition with (``none`` is shown too); empty:
+    ``reward-only`` if the study runs it, else ``none``, else its first condition."""
 
     def __post_init__(self) -> None:
         check(self)
+        names = [name for name, *_ in plan(self)[1]]
+        if self.baseline and self.baseline not in names:
+            raise ValueError(f"baseline {self.baseline!r} is not one of the study's conditions: {', '.join(names)}")
+
+    @property
+    def scorecard_baseline(self) -> str:
+        """The scorecard's baseline: ``baseline``, or the first of ``reward-only``, ``none`` the study runs."""
+        names = [name for name, *_ in plan(self)[1]]
+        if self.baseline:
+            return self.baseline
+        return next((n for n in ("reward-only", "none") if n in names), names[0] if names else "")
 
     @property
     def sweep_demos(self) -> int:
@@ -98,9 +112,10 @@ class StudyConfig:
         return self.fig7_demos or max(self.demos)
 
     def to_dict(self) -> dict[str, Any]:
-        """The config as plain JSON values (``fig7_demos`` resolved), for the results document."""
+        """The config as plain JSON values (``fig7_demos`` and ``baseline`` resolved), for the results document."""
         out = asdict(self)
         out["fig7_demos"] = self.sweep_demos
+        out["baseline"] = self.scorecard_baseline
         return out
 
     @classmethod

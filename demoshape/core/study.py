@@ -3,7 +3,8 @@
 Fig. 6 sweeps the number of demonstrations (``init`` at ``fig6_radius``), Fig. 7 the counting radius (``init``
 with ``fig7_demos`` demonstrations, plus ``rl-value``). ``shaping`` and the controls ``reward-only`` and
 ``flat`` use the Fig. 6 radius and the Fig. 7 demonstration count. Every condition is compared with ``none``
-episode by episode. The result is the ``results.json`` document of ``docs/formats.md``.
+episode by episode, and in the transfer scorecard (:mod:`.scorecard`) with the config's baseline and ``none``.
+The result is the ``results.json`` document of ``docs/formats.md``.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from demoshape.core import maze as maze_mod
-from demoshape.core import statistics
+from demoshape.core import scorecard, statistics
 from demoshape.core.analysis import Analysis, analyze, analyze_rl, successful
 from demoshape.core.configs import StudyConfig as StudyConfig  # defined there, re-exported
 from demoshape.core.configs import plan as plan
@@ -185,6 +186,13 @@ def condition_document(c: ConditionResult, baseline: ConditionResult | None) -> 
     return doc
 
 
+def scorecard_document(result: StudyResult, settings: scorecard.ScorecardSettings | None = None) -> dict[str, Any]:
+    """The transfer scorecard of the study's conditions against its baseline (and ``none``), from the runs' returns."""
+    if settings is None:
+        settings = scorecard.ScorecardSettings(baselines=(result.config.scorecard_baseline, scorecard.ALSO_SHOWN))
+    return scorecard.scorecard({c.condition.name: c.returns for c in result.conditions}, settings)
+
+
 def results_document(result: StudyResult) -> dict[str, Any]:
     """``results.json``: everything needed to rerun, and everything measured."""
     baseline = next((c for c in result.conditions if c.condition.kind == "none"), None)
@@ -230,6 +238,7 @@ def results_document(result: StudyResult) -> dict[str, Any]:
             "agent_steps": steps,
             "agent_steps_per_s": steps / learn_s if learn_s > 0 else 0.0,
         },
+        "scorecard": scorecard_document(result),
     }
 
 

@@ -101,6 +101,7 @@ _run_fields: dict[str, Any] = dict(
     seed=setting_fields.field(LEARNING["seed"], description=f"{LEARNING['seed'].help} It also seeds the demonstrator."),
     beacon_seed=setting_fields.field(STUDY["beacon_seed"]),
     max_steps=setting_fields.field(LEARNING["max_steps"]),
+    baseline=setting_fields.field(STUDY["baseline"]),
 )
 _RunFields: Any = create_model("RunIn", **_run_fields)
 
@@ -207,4 +208,5 @@ class ResultsDocument(BaseModel):
     analyses: list[dict[str, Any]]
     conditions: list[dict[str, Any]]
     timing: dict[str, Any]
+    scorecard: Annotated[dict[str, Any] | None, Field(description="the transfer scorecard (docs/formats.md)")] = None
     partial: Annotated[bool | None, Field(description="present (true) only in a partial document")] = None

@@ -66,6 +66,7 @@ def run_config(body: RunIn, db: Session) -> tuple[StudyConfig, list[str] | None]
             value_scale=ValueScale(**_given(body, ValueScale)),
             beacon_seed=body.beacon_seed,
             demo_seed=body.seed,
+            baseline=body.baseline,
         )
     except ValueError as exc:
         raise ApiError(422, "invalid_run", str(exc)) from None

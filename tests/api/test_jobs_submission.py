@@ -166,6 +166,13 @@ def test_the_same_idempotency_key_gives_the_same_job(client: TestClient) -> None
             "too_much_work",
             "1000000000 run-episodes asked; at most 50000000 per run",
         ),
+        (
+            "/api/runs",
+            {"baseline": "init", "conditions": ["none", "reward-only"]},
+            422,
+            "invalid_run",
+            "baseline 'init' is not one of the study's conditions: none, reward-only",
+        ),
         ("/api/runs", {"analysis_id": "nope"}, 404, "not_found", "no analysis 'nope'"),
         ("/api/analyses", {"radii": []}, 422, "invalid_request", None),
         ("/api/analyses", {"radii": [51]}, 422, "invalid_request", None),

@@ -10,7 +10,7 @@ from a least-squares fit (LAPACK), which may differ in the last bits between mac
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, cast
 
 import pytest
 
@@ -269,3 +269,31 @@ def test_every_condition_returns_and_steps(doc: dict[str, Any]) -> None:
     assert list(got) == list(CONDITIONS)
     for name, want in CONDITIONS.items():
         assert got[name] == want, name
+
+
+def test_the_scorecard_follows_from_the_pinned_curves(doc: dict[str, Any]) -> None:
+    """The scorecard is new (issue 11): its baseline-relative numbers follow from the pinned curves above."""
+    card = doc["scorecard"]
+    pinned = cast(dict[str, dict[str, Any]], CONDITIONS)
+    assert card["baseline"] == "reward-only" and card["oracle"] is None
+    assert list(card["against"]) == ["reward-only", "none"]
+    for base, against in card["against"].items():
+        b = pinned[base]
+        assert against["threshold"] == b["mean_return"][-1]
+        rows = {r["name"]: r for r in against["conditions"]}
+        assert list(rows) == list(pinned)
+        for name, want in pinned.items():
+            row = rows[name]
+            assert row["jumpstart"] == pytest.approx(want["mean_return"][0] - b["mean_return"][0], rel=1e-12)
+            assert row["auc_gain"] == pytest.approx(want["total_return"] - b["total_return"], rel=1e-12, abs=1e-9)
+            assert row["transfer_ratio"] == pytest.approx(
+                (want["total_return"] - b["total_return"]) / abs(b["total_return"]), rel=1e-12, abs=1e-15
+            )
+            reached = [i + 1 for i, m in enumerate(want["mean_return"]) if m >= against["threshold"]]
+            assert row["time_to_threshold"] == (reached[0] if reached else None)
+            if base == "none" and name != "none":
+                assert row["episodes"]["significant"]["raw"] == want["vs_none"]
+    summary = {c["name"]: c for c in card["conditions"]}
+    for name, want in pinned.items():
+        assert summary[name]["auc"] == pytest.approx(want["total_return"], rel=1e-12)
+        assert summary[name]["asymptote"] == want["mean_return"][-1]  # 10 % of 10 episodes: the last one

@@ -11,7 +11,14 @@ import pytest
 from demoshape import cli
 from demoshape.core import statistics
 from demoshape.core.experiment import LearningSettings
-from demoshape.core.study import StudyConfig, bot_demonstrations, plan, results_document, run_study
+from demoshape.core.study import (
+    StudyConfig,
+    bot_demonstrations,
+    plan,
+    results_document,
+    run_study,
+    with_learning,
+)
 
 SMALL = StudyConfig(
     maze="cliff-walk",
@@ -215,3 +222,36 @@ def test_a_layout_given_as_text() -> None:
     config = replace(SMALL, maze="mine", layout="S...\n.CC.\n...G\n", conditions=("none", "reward-only"))
     doc = results_document(run_study(config))
     assert doc["maze"]["name"] == "mine" and doc["maze"]["optimal_return"] == -5.0
+
+
+def test_the_scorecard_compares_every_condition_with_the_baseline_and_none() -> None:
+    from dataclasses import replace
+
+    config = replace(SMALL, conditions=("none", "init", "reward-only"), demos=(3,), radii=(2.0,))
+    config = with_learning(config, runs=4, episodes=12)
+    doc = results_document(run_study(config))
+    card = doc["scorecard"]
+    assert card["baseline"] == doc["config"]["baseline"] == "reward-only"
+    assert list(card["against"]) == ["reward-only", "none"]
+    curves = {c["name"]: c for c in doc["conditions"]}
+    for base, against in card["against"].items():
+        assert [r["name"] for r in against["conditions"]] == list(curves)
+        for r in against["conditions"]:
+            first = curves[r["name"]]["mean_return"][0] - curves[base]["mean_return"][0]
+            assert r["jumpstart"] == pytest.approx(first, rel=1e-12, abs=1e-9)
+            assert len(r["episodes"]["p_raw"]) == len(r["episodes"]["p_holm"]) == 12
+    json.dumps(card, allow_nan=False)
+    chosen = results_document(run_study(replace(config, baseline="none")))["scorecard"]
+    assert chosen["baseline"] == "none" and list(chosen["against"]) == ["none"]
+    assert chosen["against"]["none"] == card["against"]["none"]
+
+
+def test_the_baseline_must_be_one_of_the_conditions(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    assert StudyConfig(conditions=("none", "init")).scorecard_baseline == "none"
+    assert StudyConfig(conditions=("init",), demos=(3,), radii=(2.0,)).scorecard_baseline == "init d=3 r=2"
+    assert StudyConfig(conditions=("none", "init"), demos=(3,), radii=(2.0,), baseline="init d=3 r=2")
+    with pytest.raises(ValueError, match=r"baseline 'reward-only' is not one of the study's conditions: none$"):
+        StudyConfig(conditions=("none",), baseline="reward-only")
+    argv = ["reproduce", "--conditions", "none,init", "--baseline", "reward-only", "--out", str(tmp_path), "--quiet"]
+    assert cli.main(argv) == 2
+    assert "baseline 'reward-only' is not one of the study's conditions" in capsys.readouterr().err

@@ -46,6 +46,7 @@ REPRODUCE = {
     "--scale": (ValueScale, "scale"),
     "--offset": (ValueScale, "offset"),
     "--beacon-seed": (StudyConfig, "beacon_seed"),
+    "--baseline": (StudyConfig, "baseline"),
 }
 """The flags of ``demoshape reproduce`` that set a domain setting."""
 ANALYZE = {"--beacon-seed": (AnalysisSettings, "beacon_seed")}
@@ -67,6 +68,7 @@ RUN_BODY = {
     "seed": (LearningSettings, "seed"),
     "beacon_seed": (StudyConfig, "beacon_seed"),
     "max_steps": (LearningSettings, "max_steps"),
+    "baseline": (StudyConfig, "baseline"),
 }
 """The fields of ``POST /api/runs`` that set a domain setting."""
 DERIVED = {"demos", "radii", "fig6_radius", "fig7_demos"}
@@ -346,6 +348,7 @@ DOC_ROWS = [
     (ValueScale, "scale", "`--scale`", "`scale`"),
     (ValueScale, "offset", "`--offset`", "`offset`"),
     (StudyConfig, "beacon_seed", "`--beacon-seed`", "`beacon_seed`"),
+    (StudyConfig, "baseline", "`--baseline`", "`baseline`"),
     (AnalysisSettings, "radii", "`analyze --radius` (one)", "analyses: `radii`"),
     (AnalysisSettings, "beacon_seed", "`analyze --beacon-seed`", "analyses: `beacon_seed`"),
 ]
@@ -358,6 +361,8 @@ def _shown(value: Any) -> str:
         value = int(value)
     if isinstance(value, int):
         return f"{value:,}".replace(",", " ")
+    if value == "":
+        return "empty"
     return f"{value:g}" if isinstance(value, float) else f"`{value}`"
 
 
