@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import textwrap
 from pathlib import Path
 from typing import Any
 
@@ -103,6 +104,13 @@ def _print_summary(doc: dict[str, Any]) -> None:
         cells = [f"{m[i]:10.0f}" if i < len(m) else f"{'-':>10s}" for i in (0, 2)]
         cells.append(f"{m[9]:9.0f}" if len(m) > 9 else f"{'-':>9s}")
         print(f"{c['name']:24s} {' '.join(cells)} {m[-1]:8.0f} {c['total_return']['mean']:11.0f}")
+    from demoshape.presentation import scorecard_table
+
+    chosen = scorecard_table.baselines(doc)
+    if chosen:
+        print()
+        print(scorecard_table.text(doc))
+        print(textwrap.fill(scorecard_table.caption(doc, chosen[0]), width=118))
 
 
 def _analyze(args: argparse.Namespace) -> int:

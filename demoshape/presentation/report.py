@@ -8,7 +8,7 @@ from typing import Any
 
 import plotly.io as pio
 
-from demoshape.presentation import figures, maze_figures
+from demoshape.presentation import figures, maze_figures, scorecard_table
 
 
 def _fmt(x: float | None) -> str:
@@ -68,6 +68,11 @@ def summary_table(results: dict[str, Any]) -> str:
     return f"<table>{head}{''.join(rows)}</table>"
 
 
+def _scorecard_section(results: dict[str, Any]) -> str:
+    tables = scorecard_table.html_tables(results)
+    return f"<h2>Transfer scorecard</h2>{tables}" if tables else ""
+
+
 def build(results: dict[str, Any], demos: Sequence[dict[str, Any]], analyses: Sequence[dict[str, Any]]) -> str:
     """The whole page. ``demos`` are demonstration documents, ``analyses`` analysis documents with counts."""
     names = [c["name"] for c in results["conditions"]]
@@ -117,5 +122,6 @@ def build(results: dict[str, Any], demos: Sequence[dict[str, Any]], analyses: Se
         f"<h2>Measured</h2>{summary_table(results)}<p>Returns are means over the runs. 'Better/worse "
         f"than none': episodes where Welch's t-test over the runs gives p &lt; 0.05 (no correction for the many "
         f"episodes).</p>{significance_list(results)}"
+        f"{_scorecard_section(results)}"
         f"{''.join(parts)}</body></html>"
     )

@@ -88,7 +88,7 @@ def test_settle_episode() -> None:
     assert statistics.settle_episode(np.full(50, -7.0)) == 1
 
 
-def test_reproduce_and_analyze_from_the_command_line(tmp_path: Path) -> None:
+def test_reproduce_and_analyze_from_the_command_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     out = tmp_path / "run"
     code = cli.main(
         [
@@ -113,6 +113,12 @@ def test_reproduce_and_analyze_from_the_command_line(tmp_path: Path) -> None:
     assert doc["config"]["learning"]["runs"] == 4
     report = (out / "report.html").read_text()
     assert "Fig. 6" in report and "<script" in report
+    assert "Transfer scorecard" in report and "<h3>Against reward-only</h3>" in report
+    printed = capsys.readouterr().out
+    assert "scorecard against reward-only (threshold" in printed and "scorecard against none" in printed
+    assert "IQM [95 % CI]" in printed
+    # each condition: a row of the curves' table and one of each scorecard table
+    assert sum(line.startswith("init d=5 r=2 ") for line in printed.splitlines()) == 3
     assert "<script src" not in report.replace(' type="text/javascript"', "")  # plotly.js is inlined
     # its demonstrations feed both commands again
     again = tmp_path / "again"
