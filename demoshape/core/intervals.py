@@ -67,20 +67,35 @@ def counts(indices: np.ndarray, size: int) -> np.ndarray:
     return np.bincount(flat, minlength=rows * size).reshape(rows, size)
 
 
-def improvement_rows(x: np.ndarray, y: np.ndarray, ix: np.ndarray, iy: np.ndarray) -> np.ndarray:
+PAIRWISE_LIMIT = 20_000
+"""Up to this many (x, y) pairs a resample's P(improve) is a product with the pairs' credit matrix (fast for a
+study's 40 x 40 runs); beyond it, a cumulative count that grows with n + m instead of n m."""
+
+
+def improvement_rows(
+    x: np.ndarray, y: np.ndarray, ix: np.ndarray, iy: np.ndarray, pairwise: bool | None = None
+) -> np.ndarray:
     """:func:`probability_of_improvement` of ``x[ix[b]]`` against ``y[iy[b]]`` for each resample ``b``.
 
-    In O(n + m) per resample rather than O(n m): with y sorted once, the y-draws below each x (ties counting
-    1/2) are a cumulative sum of the y-draw counts read at the x's fixed positions in that order.
+    From how often each score is drawn: ``P_b = cx_b . W . cy_b / (n m)`` with ``W[i, j]`` the credit of x_i
+    against y_j (1, 1/2, 0). Without ``W`` (``pairwise`` False; default: when ``n m`` exceeds
+    :data:`PAIRWISE_LIMIT`), with y sorted once, the y-draws below each x (ties counting 1/2) are a cumulative
+    sum of the y-draw counts read at the x's fixed positions in that order.
     """
-    order = np.argsort(y, kind="stable")
-    ys = y[order]
-    lo = np.searchsorted(ys, x, side="left")
-    hi = np.searchsorted(ys, x, side="right")
-    cy = counts(iy, y.size)[:, order]
-    below = np.concatenate([np.zeros((cy.shape[0], 1)), np.cumsum(cy, axis=1)], axis=1)
-    credit = 0.5 * (below[:, lo] + below[:, hi])
-    out: np.ndarray = (counts(ix, x.size) * credit).sum(axis=1) / (ix.shape[1] * iy.shape[1])
+    cx, cy = counts(ix, x.size), counts(iy, y.size)
+    if pairwise is None:
+        pairwise = x.size * y.size <= PAIRWISE_LIMIT
+    if pairwise:
+        credit = (x[:, None] > y[None, :]) + 0.5 * (x[:, None] == y[None, :])
+        total = ((cx.astype(float) @ credit) * cy).sum(axis=1)
+    else:
+        order = np.argsort(y, kind="stable")
+        ys = y[order]
+        lo = np.searchsorted(ys, x, side="left")
+        hi = np.searchsorted(ys, x, side="right")
+        below = np.concatenate([np.zeros((cy.shape[0], 1)), np.cumsum(cy[:, order], axis=1)], axis=1)
+        total = (cx * (0.5 * (below[:, lo] + below[:, hi]))).sum(axis=1)
+    out: np.ndarray = total / (ix.shape[1] * iy.shape[1])
     return out
 
 

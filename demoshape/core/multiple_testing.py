@@ -13,6 +13,10 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy import stats
 
+P_DIGITS = 4
+"""Significant digits of the p-values in a document (rounding keeps their order, so corrected >= raw still holds);
+significance is decided on the unrounded values."""
+
 
 def welch_p(returns: np.ndarray, baseline: np.ndarray) -> np.ndarray:
     """Two-sided Welch t-test p per episode (columns) over the runs (rows), as ``statistics.compare`` does.
@@ -62,13 +66,16 @@ def benjamini_hochberg(p: ArrayLike) -> np.ndarray:
 
 
 def episode_tests(returns: np.ndarray, baseline: np.ndarray, alpha: float) -> dict[str, object]:
-    """Raw, Holm and BH p per episode, and the 1-based episodes significantly better or worse under each."""
+    """Raw, Holm and BH p per episode, and the 1-based episodes significantly better or worse under each.
+
+    The p-values are written to :data:`P_DIGITS` significant digits.
+    """
     raw = welch_p(returns, baseline)
     diff = returns.mean(axis=0) - baseline.mean(axis=0)
     out: dict[str, object] = {}
     counts: dict[str, dict[str, list[int]]] = {}
     for name, p in (("raw", raw), ("holm", holm(raw)), ("bh", benjamini_hochberg(raw))):
-        out[f"p_{name}"] = p.tolist()
+        out[f"p_{name}"] = [float(f"{v:.{P_DIGITS}g}") for v in p]
         significant = p < alpha
         counts[name] = {
             "better": (np.flatnonzero(significant & (diff > 0)) + 1).tolist(),

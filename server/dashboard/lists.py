@@ -81,6 +81,24 @@ class RunSummary(BaseModel):
     demonstrations: dict[str, Any] | None = None
     analyses: list[dict[str, Any]] | None = None
     timing: dict[str, Any] | None = None
+    scorecard: dict[str, Any] | None = None
+    """The results document's scorecard without its per-episode p-values (``episodes`` holds the counts of
+    significant episodes per correction instead); absent for a document written before it existed."""
+
+
+def scorecard_brief(card: dict[str, Any]) -> dict[str, Any]:
+    """The scorecard for a table: each comparison's per-episode p arrays replaced by how many episodes are
+    significantly better and worse, raw and after each correction."""
+    against = {}
+    for base, part in card["against"].items():
+        rows = []
+        for r in part["conditions"]:
+            counts = {
+                k: {side: len(v[side]) for side in ("better", "worse")} for k, v in r["episodes"]["significant"].items()
+            }
+            rows.append({**{k: v for k, v in r.items() if k != "episodes"}, "episodes": counts})
+        against[base] = {**part, "conditions": rows}
+    return {**card, "against": against}
 
 
 @router.get(
@@ -146,4 +164,5 @@ def run_summary(run_id: Id, db: DbDep) -> dict[str, Any]:
         "demonstrations": {k: v for k, v in results["demonstrations"].items() if k != "episode_ids"},
         "analyses": results["analyses"],
         "timing": results["timing"],
+        **({"scorecard": scorecard_brief(results["scorecard"])} if results.get("scorecard") else {}),
     }

@@ -72,9 +72,9 @@ def test_the_fast_resampled_improvement_is_the_pairwise_count(x: np.ndarray, y: 
     rng = np.random.default_rng(seed)
     ix = rng.integers(0, x.size, size=(5, x.size))
     iy = rng.integers(0, y.size, size=(5, y.size))
-    fast = intervals.improvement_rows(x, y, ix, iy)
     slow = [intervals.probability_of_improvement(x[i], y[j]) for i, j in zip(ix, iy, strict=True)]
-    assert fast == pytest.approx(slow, abs=1e-12)
+    for pairwise in (True, False):
+        assert intervals.improvement_rows(x, y, ix, iy, pairwise) == pytest.approx(slow, abs=1e-12)
 
 
 # --- the bootstrap ----------------------------------------------------------------------------------------------
