@@ -100,6 +100,11 @@ def test_token_forms_progress_curves_and_compare(page: Page, dash_server: LiveSe
     assert page.evaluate("document.querySelector('#fig-curves')._fullLayout.yaxis.type") == "log"
     expect(page.locator("#run-progress .progress")).to_have_attribute("aria-valuenow", "100")
     _drawn(page, "steps", "policy", "values")
+    expect(page.locator("#scorecard tbody tr")).to_have_count(conditions)  # against reward-only
+    assert page.locator("#scorecard-baseline option").all_inner_texts() == ["reward-only", "none"]
+    page.select_option("#scorecard-baseline", "none")
+    expect(page.locator("#scorecard tbody tr").first).to_contain_text("none")
+    expect(page.locator("#scorecard")).to_contain_text("Against none")
     assert _traces(page, "policy") >= 4 and _traces(page, "values") >= 1
     with page.expect_download() as dl:
         page.click("#fig-curves >> xpath=ancestor::section//button[@data-download='csv']")
@@ -138,6 +143,8 @@ def test_token_forms_progress_curves_and_compare(page: Page, dash_server: LiveSe
     )
     assert {dash for _, dash in means} == {"solid", "dash"}
     assert any(name.startswith("cliff walk, seed 9: none") for name, _ in means)
+    # the first run's picked conditions against reward-only, the second's none against none
+    expect(page.locator("#compare-scorecard tbody tr")).to_have_count(3)
     _shot(page, screenshots, "compare")
 
     page.click("nav >> text=Demonstrations")

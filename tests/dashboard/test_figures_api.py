@@ -114,6 +114,17 @@ def test_summary_lists_the_conditions(client: httpx.Client, done: dict[str, str]
     doc = r.json()
     assert doc["partial"] is False and [c["kind"] for c in doc["conditions"]] == ["none", "init", "init"]
     assert doc["config"]["learning"]["runs"] == RUN["runs"]
+    card = doc["scorecard"]  # no reward-only in this run: the baseline is none
+    assert card["baseline"] == "none" and list(card["against"]) == ["none"]
+    rows = card["against"]["none"]["conditions"]
+    assert [r["name"] for r in rows] == [c["name"] for c in doc["conditions"]]
+    for r in rows:  # the p arrays stay in results.json; the summary has the counts
+        assert set(r["episodes"]) == {"raw", "holm", "bh"}
+        assert r["episodes"]["holm"]["better"] <= r["episodes"]["raw"]["better"]
+    full = client.get(f"/api/runs/{done['run']}/results.json").json()["scorecard"]["against"]["none"]["conditions"]
+    assert [len(r["episodes"]["significant"]["holm"]["worse"]) for r in full] == [
+        r["episodes"]["holm"]["worse"] for r in rows
+    ]
 
 
 @pytest.mark.parametrize(

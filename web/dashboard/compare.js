@@ -1,5 +1,6 @@
 // Compare: two or more runs' learning curves overlaid, for the conditions picked.
-import { api, badge, card, el, figureCard, message, onToken, page, qs, when } from "./common.js";
+import { api, badge, card, el, figureCard, message, onToken, page, qs, table, when } from "./common.js";
+import { baselines, HEADERS, scorecardRows } from "./scorecard.js";
 
 const main = page("Compare runs", "Overlay the learning curves of two or more runs: one dash pattern per run.");
 const runList = el("div", { class: "scroll", id: "compare-runs" });
@@ -9,7 +10,9 @@ const what = el("select", { id: "compare-what" }, el("option", { value: "return"
   el("option", { value: "steps" }, "steps per episode"));
 const fig = figureCard("Runs overlaid", "compare", { controls: [el("label", {}, log, " log scale"), what], tall: true });
 const hint = el("div", { id: "compare-hint" });
-main.append(el("div", { class: "grid" }, card("Runs", runList), card("Conditions", condList, hint)), fig.root);
+const scores = el("div", { id: "compare-scorecard" });
+main.append(el("div", { class: "grid" }, card("Runs", runList), card("Conditions", condList, hint)), fig.root,
+  card("Scorecards", scores));
 log.addEventListener("change", () => draw());
 what.addEventListener("change", () => draw());
 
@@ -32,7 +35,20 @@ async function conditions() {
   draw();
 }
 
+function drawScores() {
+  const rows = runsPicked().flatMap((r) => {
+    const s = summaries.get(r);
+    const base = baselines(s?.scorecard)[0];
+    if (!base) return [];
+    return scorecardRows(s.scorecard, base, condsPicked()).map((row) => [s.name || r, base, ...row]);
+  });
+  if (!rows.length) return message(scores, "No picked run has a scorecard for the picked conditions.", "info");
+  scores.replaceChildren(table(["run", "against", ...HEADERS], rows), el("p", { class: "muted" },
+    "Each run against its own baseline (its results document's scorecard; the run page explains each column)."));
+}
+
 function draw() {
+  drawScores();
   const runs = runsPicked();
   if (runs.length < 2) {
     message(hint, "Pick two or more runs.", "info");

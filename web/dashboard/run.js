@@ -2,6 +2,7 @@
 // value heatmap of a chosen condition, the per-condition numbers and the run's full configuration.
 import { api, badge, card, downloadApi, el, field, figureCard, finished, fmt, message, onToken, page, param,
   progressBar, table } from "./common.js";
+import { baselines, HEADERS, scorecardNote, scorecardRows } from "./scorecard.js";
 
 const id = param("id") || "";
 const enc = encodeURIComponent(id);
@@ -28,19 +29,24 @@ const which = el("select", { id: "value-which" }, el("option", { value: "state_v
 const policy = figureCard("Greedy policy (Fig. 3)", "policy", { controls: [field("condition", policyCond)], tall: true });
 const values = figureCard("Value heatmap", "values", { controls: [field("condition", valueCond), field("show", which)], tall: true });
 const configBody = el("div", { id: "config" });
+const scoreBase = el("select", { id: "scorecard-baseline" });
+const scoreBody = el("div", { id: "scorecard" });
 main.append(card(null, head, bar.root, el("div", { class: "actions" }, resultsButton, cancelButton,
   el("a", { href: `compare.html?run=${enc}` }, "compare with other runs")), actionsNote),
 curves.root, el("div", { class: "grid" }, card("Conditions", summaryBody), steps.root),
+card("Transfer scorecard", field("against", scoreBase), scoreBody),
 el("div", { class: "grid" }, policy.root, values.root), card("Configuration", configBody));
 
 let names = [];
 let signature = "";
 let job = null;
+let scorecard = null;
 const selected = () => [...pick.querySelectorAll("input:checked")].map((i) => i.value);
 log.addEventListener("change", () => drawCurves());
 policyCond.addEventListener("change", () => drawPolicy());
 valueCond.addEventListener("change", () => drawValues());
 which.addEventListener("change", () => drawValues());
+scoreBase.addEventListener("change", () => showScorecard());
 
 function drawCurves() {
   const q = new URLSearchParams({ log: String(log.checked) });
@@ -69,7 +75,22 @@ function flatten(obj, prefix = "") {
     ? flatten(v, `${prefix}${k}.`) : [[`${prefix}${k}`, Array.isArray(v) ? v.join(", ") : String(v)]]));
 }
 
+function showScorecard() {
+  const list = baselines(scorecard);
+  if (!list.length) {
+    message(scoreBody, scorecard ? "The baselines have not finished yet." : "This run's results have no scorecard.", "info");
+    return;
+  }
+  const keep = list.includes(scoreBase.value) ? scoreBase.value : list[0];
+  scoreBase.replaceChildren(...list.map((n) => el("option", { value: n, selected: n === keep }, n)));
+  scoreBase.value = keep;
+  scoreBody.replaceChildren(table(HEADERS, scorecardRows(scorecard, keep)),
+    el("p", { class: "muted" }, scorecardNote(scorecard, keep)));
+}
+
 function showSummary(s) {
+  scorecard = s.scorecard || null;
+  showScorecard();
   const rows = s.conditions.map((c) => [c.name, fmt(c.first), fmt(c.last), fmt(c.total_return),
     String(c.settle_episode), `${c.greedy_optimal}/${c.runs}`, c.kind === "none" ? "-" : `${c.better} / ${c.worse}`]);
   summaryBody.replaceChildren(table(["condition", "episode 1", "last", "summed return", "settles at",
