@@ -21,7 +21,8 @@ significance is decided on the unrounded values."""
 def welch_p(returns: np.ndarray, baseline: np.ndarray) -> np.ndarray:
     """Two-sided Welch t-test p per episode (columns) over the runs (rows), as ``statistics.compare`` does.
 
-    An episode with no variance on either side has no test: its p is 1 (nothing can be concluded).
+    Where neither side varies, t is infinite if the means differ (p = 0: every run differs the same way) and
+    undefined if they are equal: that p is 1 (nothing can be concluded).
     """
     with np.errstate(invalid="ignore", divide="ignore"), warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)

@@ -228,3 +228,21 @@ def test_without_an_oracle_its_share_is_none_and_a_given_threshold_is_used() -> 
     assert [r["time_to_threshold"] for r in rows] == [3, 1]
     with pytest.raises(ValueError, match="episodes"):
         scorecard.scorecard({"none": BASE, "init": COND[:, :2]}, scorecard.ScorecardSettings(baselines=("none",)))
+
+
+def test_the_tables_show_the_scorecard() -> None:
+    from demoshape.presentation import scorecard_table
+
+    card = scorecard.scorecard(
+        {"reward-only": BASE, "init": COND, "oracle-q": ORACLE}, scorecard.ScorecardSettings(resamples=50)
+    )
+    doc = {"scorecard": card}
+    assert scorecard_table.baselines(doc) == ["reward-only"]
+    rows = scorecard_table.rows(doc, "reward-only")
+    # Holm: episode 2 (-5, -5 against -8, -8) differs in every run, p = 0; episodes 1 and 3 vary (p 0.11, 0.29)
+    assert rows[1] == ["init", "+4", "-15", "+37.5%", "2", "-15 [-15, -15]", "1.00 [1.00, 1.00]", "0.43", "1/0"]
+    assert rows[0][1:4] == ["+0", "-24", "+0.0%"]
+    assert scorecard_table.compact(-1_660_625) == "-1.661M" and scorecard_table.compact(-39_204) == "-39.2k"
+    assert "scorecard against reward-only (threshold -5)" in scorecard_table.text(doc)
+    assert "<h3>Against reward-only</h3>" in scorecard_table.html_tables(doc)
+    assert scorecard_table.baselines({}) == [] and scorecard_table.html_tables({}) == ""  # an older document
