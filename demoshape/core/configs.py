@@ -96,7 +96,8 @@ class StudyConfig:
         check(self)
         names = [name for name, *_ in plan(self)[1]]
         if self.baseline and self.baseline not in names:
-            raise ValueError(f"baseline {self.baseline!r} is not one of the study's conditions: {', '.join(names)}")
+            shown = repr(self.baseline[:80]) + ("..." if len(self.baseline) > 80 else "")
+            raise ValueError(f"baseline {shown} is not one of the study's conditions: {', '.join(names)}")
 
     @property
     def scorecard_baseline(self) -> str:
