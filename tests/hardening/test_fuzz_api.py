@@ -69,8 +69,7 @@ def _sent_query_is_valid(case: Any, url: str) -> bool:
     if any(p.get("required") and n not in names for n, p in declared.items()):
         return False
     return all(
-        any(_validator(declared[k].get("schema", {})).is_valid(v) for v in _as_received(text))
-        for k, text in sent
+        any(_validator(declared[k].get("schema", {})).is_valid(v) for v in _as_received(text)) for k, text in sent
     )
 
 
