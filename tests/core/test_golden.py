@@ -366,7 +366,8 @@ def test_the_scorecard_follows_from_the_pinned_curves(doc: dict[str, Any]) -> No
     """The scorecard is new (issue 11): its baseline-relative numbers follow from the pinned curves above."""
     card = doc["scorecard"]
     pinned = cast(dict[str, dict[str, Any]], CONDITIONS)
-    assert card["baseline"] == "reward-only" and card["oracle"] is None
+    assert card["baseline"] == "reward-only" and card["oracle"] == "oracle-q"
+    oracle = pinned["oracle-q"]
     assert list(card["against"]) == ["reward-only", "none"]
     for base, against in card["against"].items():
         b = pinned[base]
@@ -384,6 +385,8 @@ def test_the_scorecard_follows_from_the_pinned_curves(doc: dict[str, Any]) -> No
             assert row["time_to_threshold"] == (reached[0] if reached else None)
             if base == "none" and name != "none":
                 assert row["episodes"]["significant"]["raw"] == want["vs_none"]
+            share = (want["total_return"] - b["total_return"]) / (oracle["total_return"] - b["total_return"])
+            assert row["oracle_share"]["auc"] == pytest.approx(share, rel=1e-12, abs=1e-15)
     summary = {c["name"]: c for c in card["conditions"]}
     for name, want in pinned.items():
         assert summary[name]["auc"] == pytest.approx(want["total_return"], rel=1e-12)
