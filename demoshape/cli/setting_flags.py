@@ -54,7 +54,7 @@ def shown(value: Any) -> str:
 
 def help_text(spec: Spec, extra: str = "") -> str:
     """The field's docstring, then its default and domain bounds (``%`` escaped for argparse)."""
-    notes = [f"default {shown(spec.default)}"] if spec.default not in ("", None) else []
+    notes = [f"default {shown(spec.default)}"] if spec.default not in ("", None, ()) else []
     notes += [f"{SYMBOLS[k]} {v:g}" for k, v in spec.bounds.as_dict().items()]
     text = " ".join(x for x in (spec.help.replace("``", ""), extra) if x)
     text += f" ({'; '.join(notes)})" if notes else ""

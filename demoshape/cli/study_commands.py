@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from demoshape.cli import setting_flags
-from demoshape.core.configs import AnalysisSettings, LearningSettings, StudyConfig
+from demoshape.core.configs import AgentSettings, AnalysisSettings, LearningSettings, StudyConfig
 from demoshape.core.settings_spec import specs
 from demoshape.core.transfer import CONDITION_KINDS, ValueScale
 
@@ -28,6 +28,7 @@ def add_commands(sub: argparse._SubParsersAction[Any]) -> None:
     )
     setting_flags.add_all(p, ValueScale, ("scale", "offset"))
     setting_flags.add_all(p, StudyConfig, ("beacon_seed",))
+    setting_flags.add_all(p, AgentSettings, specs(AgentSettings))
     p.add_argument("--out", required=True, help="output folder")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(run=_reproduce)
@@ -36,6 +37,7 @@ def add_commands(sub: argparse._SubParsersAction[Any]) -> None:
     a.add_argument("--demos-file", required=True)
     setting_flags.add(a, setting_flags.item(specs(AnalysisSettings)["radii"], "radius"), required=True)
     setting_flags.add_all(a, AnalysisSettings, ("beacon_seed",))
+    setting_flags.add_all(a, AgentSettings, specs(AgentSettings))
     a.add_argument("--out", required=True)
     a.set_defaults(run=_analyze)
 
@@ -57,6 +59,7 @@ def _reproduce(args: argparse.Namespace) -> int:
             **setting_flags.values(args, StudyConfig),
             learning=LearningSettings(**setting_flags.values(args, LearningSettings)),
             value_scale=ValueScale(**setting_flags.values(args, ValueScale)),
+            agent=AgentSettings(**setting_flags.values(args, AgentSettings)),
             demo_seed=args.seed,
         )
     except (OSError, ValueError) as exc:
@@ -89,6 +92,7 @@ def _reproduce(args: argparse.Namespace) -> int:
     demo_docs = [d.to_json() for d in result.demos if d.success]
     (out / "report.html").write_text(report.build(doc, demo_docs, analyses), encoding="utf-8")
     _print_summary(doc)
+    _print_fits(doc)
     print(
         f"wrote {out / 'results.json'}, {out / 'report.html'}, {out / 'demos.jsonl'} in {doc['timing']['wall_s']:.1f} s"
     )
@@ -110,8 +114,9 @@ def _analyze(args: argparse.Namespace) -> int:
     from demoshape.core.analysis import analyze
 
     try:
+        agent = AgentSettings(**setting_flags.values(args, AgentSettings))
         demos = demos_format.read(args.demos_file)
-        result = analyze(demos, args.radius, beacon_seed=args.beacon_seed)
+        result = analyze(demos, args.radius, beacon_seed=args.beacon_seed, agent=agent)
     except (OSError, ValueError) as exc:
         return _fail(str(exc))
     out = Path(args.out)
@@ -121,5 +126,19 @@ def _analyze(args: argparse.Namespace) -> int:
     print(
         f"{result.demos} successful demonstrations, radius {args.radius:g}: "
         f"coefficients {[round(b, 4) for b in result.model.coefficients.tolist()]}, R^2 {result.model.r2:.4f}"
+        f" ({agent.cv_folds}-fold cross-validated {_r2(result.model.cv_r2)})"
     )
     return 0
+
+
+def _r2(value: float | None) -> str:
+    return "-" if value is None else f"{value:.4f}"
+
+
+def _print_fits(doc: dict[str, Any]) -> None:
+    """L's fit quality per analysis: in-sample and cross-validated R^2 (the agent settings are in the config)."""
+    agent = doc["config"]["agent"]
+    print(f"L ({agent['l_model']} on {agent['count_target']}, distance unit {agent['distance_unit']:g}):")
+    for a in doc["analyses"]:
+        what = a.get("source") or f"d={a['demos']} r={a['radius']:g}"
+        print(f"  {what:16s} R^2 {_r2(a['r2'])}, {agent['cv_folds']}-fold cross-validated {_r2(a.get('cv_r2'))}")

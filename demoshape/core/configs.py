@@ -48,6 +48,60 @@ class LearningSettings:
         return asdict(self)
 
 
+L_MODELS = ("lstsq", "ridge", "nnls")
+"""How L is fitted: the paper's least squares, ridge (``ridge_penalty``), non-negative beacon weights."""
+COUNT_TARGETS = ("n", "log1p")
+"""What L is fitted to in a counting analysis: the visit counts ``n`` or ``log(1 + n)``."""
+SOURCE_BEACON_VALUES = 2 * 4
+"""``source_beacons`` gives the four random beacons as x1, y1, ..., x4, y4."""
+
+
+@dataclass(frozen=True)
+class AgentSettings:
+    """The researcher's choices of the agent space and of L (sec. 3.3); the defaults are the paper's method."""
+
+    distance_unit: float = setting(1.0, gt=0, server=Bounds(le=1e6))
+    """Length that counts as 1 in eq. 10 in both tasks: a reading is ``1 / ((dist / unit)^2 + 0.1)``. A larger
+    unit spreads each beacon's signal over more states (1: the paper's spike)."""
+    source_beacons: tuple[float, ...] = setting((), server=Bounds(ge=-1e6, le=1e6), server_max_items=8)
+    """The source task's four random beacons given as x1, y1, ..., x4, y4 in counting coordinates (dx, dy);
+    empty: placed by ``beacon_seed``. Beacon 5 stays next to the goal."""
+    count_target: str = setting("n", choices=COUNT_TARGETS)
+    """What L is fitted to in a counting analysis: the visit counts ``n``, or ``log1p`` = log(1 + n), which
+    tames the peaks (an ``rl-value`` analysis always fits the state values)."""
+    l_model: str = setting("lstsq", choices=L_MODELS)
+    """How L is fitted: ``lstsq`` (the paper's least squares), ``ridge`` (penalty ``ridge_penalty`` on the
+    beacon weights) or ``nnls`` (least squares with every beacon weight >= 0; the constant is free)."""
+    ridge_penalty: float = setting(1.0, ge=0, server=Bounds(le=1e12))
+    """Ridge's penalty on the squared beacon weights (the constant is not penalised); 0 is least squares."""
+    cv_folds: int = setting(5, ge=2, server=Bounds(le=100))
+    """Folds of the cross-validated R^2 reported beside the in-sample one (states split at random)."""
+    cv_seed: int = setting(0, ge=0, server=Bounds(le=2**31))
+    """Seeds the split of the states into the cross-validation folds."""
+
+    def __post_init__(self) -> None:
+        check(self)
+        if len(self.source_beacons) not in (0, SOURCE_BEACON_VALUES):
+            raise ValueError(
+                f"source_beacons needs {SOURCE_BEACON_VALUES} values (x, y of 4 beacons) or none, "
+                f"got {len(self.source_beacons)}"
+            )
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain JSON values, for the results and analysis documents."""
+        out = asdict(self)
+        out["source_beacons"] = list(self.source_beacons)
+        return out
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> AgentSettings:
+        """The inverse of :meth:`to_dict`; missing keys (a document older than these settings) are defaults."""
+        d = dict(data)
+        if "source_beacons" in d:
+            d["source_beacons"] = tuple(d["source_beacons"])
+        return cls(**d)
+
+
 @dataclass(frozen=True)
 class AnalysisSettings:
     """What an analysis job asks for: one :func:`analyze` per radius, all with the same beacons."""
@@ -58,6 +112,7 @@ class AnalysisSettings:
     """Counting radii: visits within this distance of a state count for it; L is fitted once per radius."""
     beacon_seed: int = setting(0, ge=0, server=Bounds(le=2**31))
     """Places the source task's four random beacons."""
+    agent: AgentSettings = field(default_factory=AgentSettings)
 
     def __post_init__(self) -> None:
         check(self)
@@ -83,6 +138,7 @@ class StudyConfig:
     """Demonstrations of the Fig. 7 sweep; 0 means the largest of ``demos``."""
     learning: LearningSettings = field(default_factory=LearningSettings)
     value_scale: ValueScale = field(default_factory=ValueScale)
+    agent: AgentSettings = field(default_factory=AgentSettings)
     beacon_seed: int = like(AnalysisSettings, "beacon_seed")
     demo_seed: int = setting(0, ge=0)
     """Seeds the demonstrator's games when no demonstrations are given."""
@@ -101,6 +157,7 @@ class StudyConfig:
         """The config as plain JSON values (``fig7_demos`` resolved), for the results document."""
         out = asdict(self)
         out["fig7_demos"] = self.sweep_demos
+        out["agent"] = self.agent.to_dict()
         return out
 
     @classmethod
@@ -109,10 +166,11 @@ class StudyConfig:
         d = dict(data)
         learning = LearningSettings(**d.pop("learning", {}))
         scale = ValueScale(**d.pop("value_scale", {}))
+        agent = AgentSettings.from_dict(d.pop("agent", {}))
         for key in ("demos", "radii", "conditions"):
             if key in d:
                 d[key] = tuple(d[key])
-        return cls(learning=learning, value_scale=scale, **d)
+        return cls(learning=learning, value_scale=scale, agent=agent, **d)
 
     @property
     def units(self) -> int:

@@ -110,6 +110,8 @@ def run_study(
     """
     began = time.perf_counter()
     maze = maze_mod.parse(config.layout, name=config.maze) if config.layout else maze_mod.load(config.maze)
+    if config.agent.distance_unit != 1.0:  # the maze reads its beacons in the unit L was fitted in
+        maze = replace(maze, agent_space=replace(maze.agent_space, unit=config.agent.distance_unit))
     analyses_wanted, wanted = plan(config)
     need = max([d for d, _ in analyses_wanted], default=0)
     if demos is None:
@@ -118,11 +120,15 @@ def run_study(
     if len(wins) < need:
         raise ValueError(f"the study needs {need} successful demonstrations, the file has {len(wins)}")
     used = list(demos) if need == 0 else list(demos)[: list(demos).index(wins[need - 1]) + 1]
-    analyses = {(d, r): analyze(wins[:d], r, beacon_seed=config.beacon_seed) for d, r in analyses_wanted}
+    analyses = {
+        (d, r): analyze(wins[:d], r, beacon_seed=config.beacon_seed, agent=config.agent) for d, r in analyses_wanted
+    }
     rl = None
     if "rl-value" in config.conditions:
         physics = wins[0].physics if wins else Physics()
-        rl = analyze_rl(physics, config.beacon_seed, ticks=config.source_rl_ticks, seed=config.learning.seed)
+        rl = analyze_rl(
+            physics, config.beacon_seed, ticks=config.source_rl_ticks, seed=config.learning.seed, agent=config.agent
+        )
     total = len(wanted) * config.learning.runs * config.learning.episodes
     finished = 0
     results: list[ConditionResult] = []
@@ -191,7 +197,14 @@ def results_document(result: StudyResult) -> dict[str, Any]:
     steps = int(sum(int(c.steps.sum()) for c in result.conditions))
     learn_s = sum(c.wall_s for c in result.conditions)
     analyses = [
-        {"demos": a.demos, "radius": a.radius, "coefficients": a.model.coefficients.tolist(), "r2": a.model.r2}
+        {
+            "demos": a.demos,
+            "radius": a.radius,
+            "coefficients": a.model.coefficients.tolist(),
+            "r2": a.model.r2,
+            "cv_r2": a.model.cv_r2,
+            "beacons": a.agent_space.to_list(),
+        }
         for a in result.analyses.values()
     ]
     if result.rl_analysis is not None:
@@ -202,6 +215,8 @@ def results_document(result: StudyResult) -> dict[str, Any]:
                 "source": "rl-value",
                 "coefficients": result.rl_analysis.model.coefficients.tolist(),
                 "r2": result.rl_analysis.model.r2,
+                "cv_r2": result.rl_analysis.model.cv_r2,
+                "beacons": result.rl_analysis.agent_space.to_list(),
             }
         )
     m = result.maze

@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Annotated, Any, Literal
 from pydantic import BaseModel, Field, create_model
 
 from demoshape.core import maze as maze_mod
-from demoshape.core.configs import AnalysisSettings, LearningSettings, StudyConfig
+from demoshape.core.configs import AgentSettings, AnalysisSettings, LearningSettings, StudyConfig
 from demoshape.core.settings_spec import specs
 from demoshape.core.transfer import CONDITION_KINDS, KINDS, ValueScale
 from demoshape.server.api import setting_fields
@@ -25,7 +25,11 @@ MAX_LAYOUT_CHARS = 250_000
 Kind = setting_fields.choice_type(KINDS, tuple(k.description for k in CONDITION_KINDS))
 """A condition kind, from the domain's registry; its schema lists each kind's description."""
 
-STUDY, LEARNING, SCALE, ANALYSIS = (specs(c) for c in (StudyConfig, LearningSettings, ValueScale, AnalysisSettings))
+STUDY, LEARNING, SCALE, ANALYSIS, AGENT = (
+    specs(c) for c in (StudyConfig, LearningSettings, ValueScale, AnalysisSettings, AgentSettings)
+)
+AGENT_FIELDS: dict[str, Any] = {name: setting_fields.field(spec) for name, spec in AGENT.items()}
+"""The agent space and L choices: the same fields in an analysis and in a run request."""
 
 
 # --- requests ------------------------------------------------------------------------------------------------
@@ -37,7 +41,7 @@ class DemoFilterIn(BaseModel):
     success: bool | None = Field(True, description="analyses count successful episodes: the default")
     since: datetime | None = None
     until: datetime | None = None
-    min_length: Annotated[int, setting_fields.NUMBER_NOT_BOOL] | None = Field(None, ge=0, le=MAX_INT)
+    min_length: Annotated[int, Field(ge=0, le=MAX_INT), setting_fields.NUMBER_NOT_BOOL] | None = None
 
 
 _AnalysisFields: Any = create_model(
@@ -46,11 +50,13 @@ _AnalysisFields: Any = create_model(
     filter=(DemoFilterIn, Field(default_factory=DemoFilterIn)),
     radii=setting_fields.field(ANALYSIS["radii"]),
     beacon_seed=setting_fields.field(ANALYSIS["beacon_seed"]),
+    **AGENT_FIELDS,
 )
 
 
 class AnalysisIn(_AnalysisFields):
-    """An analysis: which demonstrations (a filter), the counting radii and the beacon seed."""
+    """An analysis: which demonstrations (a filter), the counting radii, the beacon seed and the agent space and
+    L choices."""
 
     if TYPE_CHECKING:  # the fields are generated from the settings; pydantic checks them, mypy cannot see them
 
@@ -101,6 +107,7 @@ _run_fields: dict[str, Any] = dict(
     seed=setting_fields.field(LEARNING["seed"], description=f"{LEARNING['seed'].help} It also seeds the demonstrator."),
     beacon_seed=setting_fields.field(STUDY["beacon_seed"]),
     max_steps=setting_fields.field(LEARNING["max_steps"]),
+    **AGENT_FIELDS,
 )
 _RunFields: Any = create_model("RunIn", **_run_fields)
 

@@ -11,7 +11,7 @@ from typing import Any
 from sqlalchemy.orm import Session
 
 from demoshape.core import maze as maze_mod
-from demoshape.core.configs import LearningSettings, StudyConfig, plan
+from demoshape.core.configs import AgentSettings, LearningSettings, StudyConfig, plan
 from demoshape.core.settings_spec import specs
 from demoshape.core.transfer import NEEDS_DEMONSTRATIONS, ValueScale
 from demoshape.server.api.deps import get_or_404
@@ -64,6 +64,7 @@ def run_config(body: RunIn, db: Session) -> tuple[StudyConfig, list[str] | None]
             fig7_demos=body.fig7_demos or STUDY["fig7_demos"].default,
             learning=LearningSettings(**_given(body, LearningSettings)),
             value_scale=ValueScale(**_given(body, ValueScale)),
+            agent=AgentSettings.from_dict(_given(body, AgentSettings)),
             beacon_seed=body.beacon_seed,
             demo_seed=body.seed,
         )

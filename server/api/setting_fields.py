@@ -36,6 +36,23 @@ def choice_type(values: tuple[str, ...], descriptions: tuple[str, ...] | None = 
     return Annotated[kind, Field(json_schema_extra={ENUM_DESCRIPTIONS: list(descriptions)})]
 
 
+def bounded(
+    kind: Any, ge: float | None = None, gt: float | None = None, le: float | None = None, lt: float | None = None
+) -> Any:
+    """``kind`` with its bounds and, for a number, :data:`NUMBER_NOT_BOOL`.
+
+    The bounds sit inside the bool check: pydantic (2.14) writes bounds given beside a validator as ``ge``/``le``
+    into the JSON schema instead of ``minimum``/``maximum``, and the dashboards' forms read the latter.
+    """
+    if any(x is not None for x in (ge, gt, le, lt)):
+        kind = Annotated[kind, Field(ge=ge, gt=gt, le=le, lt=lt)]
+    return Annotated[kind, NUMBER_NOT_BOOL] if kind in (int, float) or _number(kind) else kind
+
+
+def _number(kind: Any) -> bool:
+    return getattr(kind, "__origin__", None) in (int, float)
+
+
 def field(spec: Spec, *, optional: bool = False, description: str | None = None, item: Any = None) -> tuple[Any, Any]:
     """``(annotation, FieldInfo)`` for ``pydantic.create_model``.
 
@@ -44,16 +61,15 @@ def field(spec: Spec, *, optional: bool = False, description: str | None = None,
     b = spec.server_bounds
     text = description or help_text(spec)
     one = item if item is not None else choice_type(spec.choices) if spec.choices else spec.item_type
-    if one in (int, float):
-        one = Annotated[one, NUMBER_NOT_BOOL]
+    checked = bounded(one, ge=b.ge, gt=b.gt, le=b.le, lt=b.lt)
     if spec.is_tuple:
-        annotation: Any = GenericAlias(list, (Annotated[one, Field(ge=b.ge, gt=b.gt, le=b.le, lt=b.lt)],))
+        annotation: Any = GenericAlias(list, (checked,))
         default = None if optional else list(spec.default)
         info = Field(default, description=text, min_length=spec.min_items, max_length=spec.server_max_items)
     else:
-        annotation = one
+        annotation = checked
         default = None if optional else spec.default
-        info = Field(default, description=text, ge=b.ge, gt=b.gt, le=b.le, lt=b.lt)
+        info = Field(default, description=text)
     return (annotation | None if optional else annotation), info
 
 

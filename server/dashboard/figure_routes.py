@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import html
 from datetime import UTC
 from typing import Annotated, Any, Literal
@@ -174,6 +175,9 @@ def analysis_values(
     if maze not in maze_mod.SHIPPED:
         raise ApiError(404, "not_found", f"no shipped maze {maze!r}; expected one of {', '.join(maze_mod.SHIPPED)}")
     m = maze_mod.load(maze)
+    unit = float(a.get("agent", {}).get("distance_unit", 1.0))  # the maze reads its beacons in L's unit
+    if unit != 1.0:
+        m = dataclasses.replace(m, agent_space=dataclasses.replace(m.agent_space, unit=unit))
     model = LinearValueModel(np.asarray(a["coefficients"], dtype=float), float(a["r2"]))
     values = maze_values(m, model, ValueScale(scale=scale, offset=offset))
     fig = maze_figures.maze_value_map(

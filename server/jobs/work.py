@@ -12,6 +12,7 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 from demoshape.core.analysis import analyze
+from demoshape.core.configs import AgentSettings
 from demoshape.core.demos_format import Demonstration
 from demoshape.core.study import Executor, StudyConfig, StudyResult, local_executor, results_document, run_study
 
@@ -26,9 +27,11 @@ def analysis_units(params: dict[str, Any]) -> int:
 def compute_analysis(params: dict[str, Any], demos: Sequence[Demonstration], tick: Tick) -> dict[str, Any]:
     """Per radius: the counts, beacons, coefficients and R^2 (the ``analysis.json`` document of each)."""
     out: dict[str, Any] = {"radii": {}}
+    agent = AgentSettings.from_dict(params.get("agent", {}))  # an analysis recorded before these settings: defaults
     for i, radius in enumerate(params["radii"]):
         tick(i, f"radius {radius:g}")
-        out["radii"][f"{radius:g}"] = analyze(demos, radius, beacon_seed=params.get("beacon_seed", 0)).to_dict()
+        result = analyze(demos, radius, beacon_seed=params.get("beacon_seed", 0), agent=agent)
+        out["radii"][f"{radius:g}"] = result.to_dict()
     return out
 
 

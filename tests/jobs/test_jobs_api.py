@@ -253,3 +253,30 @@ def test_the_same_run_through_dask_gives_identical_numbers(scheduler: str, tmp_p
     local, dask = results
     assert [c["mean_return"] for c in local["conditions"]] == [c["mean_return"] for c in dask["conditions"]]
     assert [c["greedy_return"] for c in local["conditions"]] == [c["greedy_return"] for c in dask["conditions"]]
+
+
+def test_an_analysis_with_agent_choices_records_them_and_equals_the_local_one(tmp_path: Path) -> None:
+    from demoshape.core.analysis import analyze
+    from demoshape.core.configs import AgentSettings
+
+    agent = AgentSettings(distance_unit=10.0, count_target="log1p", l_model="ridge", ridge_penalty=50.0, cv_folds=4)
+    live = LiveServer(tmp_path / "data", env=WORKER).start()
+    try:
+        demos = _import_demos(live, wins=10)
+        with live.client() as c:
+            bad = c.post("/api/analyses", json={"source_beacons": [1.0, 2.0]}, headers=live.researcher())
+            assert bad.status_code == 422 and "source_beacons" in bad.text, bad.text
+        job = _submit(live, "/api/analyses", {"radii": [2], **agent.to_dict()})
+        done = _wait(live, job["id"])
+        assert done["status"] == "succeeded", done["error"]
+        with live.client() as c:
+            served = c.get(done["links"]["analysis"], headers=live.researcher()).json()
+    finally:
+        live.stop()
+    assert served["params"]["agent"] == agent.to_dict()
+    got = served["result"]["radii"]["2"]
+    local = analyze(demos, 2.0, agent=agent).to_dict()
+    assert got["agent"] == local["agent"] == agent.to_dict()
+    assert got["coefficients"] == pytest.approx(local["coefficients"], rel=1e-9)
+    assert got["r2"] == pytest.approx(local["r2"], rel=1e-9) and got["cv_r2"] == pytest.approx(local["cv_r2"], rel=1e-9)
+    assert got["cv_r2"] <= got["r2"]

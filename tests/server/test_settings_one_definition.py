@@ -21,7 +21,7 @@ import pytest
 from pydantic import ValidationError
 
 from demoshape.cli import build_parser
-from demoshape.core.configs import AnalysisSettings, LearningSettings, StudyConfig
+from demoshape.core.configs import AgentSettings, AnalysisSettings, LearningSettings, StudyConfig
 from demoshape.core.settings_spec import SYMBOLS, Bounds, Spec, specs
 from demoshape.core.transfer import CONDITION_KINDS, KINDS, ValueScale
 from demoshape.server.api.job_schemas import AnalysisIn, RunIn
@@ -30,7 +30,9 @@ from demoshape.server.settings import Settings
 
 ROOT = Path(__file__).resolve().parents[2]
 DASHBOARD = ROOT / "web" / "dashboard"
-CONFIGS = (StudyConfig, LearningSettings, ValueScale, AnalysisSettings)
+CONFIGS = (StudyConfig, LearningSettings, ValueScale, AnalysisSettings, AgentSettings)
+AGENT = tuple(specs(AgentSettings))
+"""The agent space and L choices: flags of reproduce and analyze, fields of both requests."""
 
 REPRODUCE = {
     "--maze": (StudyConfig, "maze"),
@@ -46,9 +48,13 @@ REPRODUCE = {
     "--scale": (ValueScale, "scale"),
     "--offset": (ValueScale, "offset"),
     "--beacon-seed": (StudyConfig, "beacon_seed"),
+    **{"--" + name.replace("_", "-"): (AgentSettings, name) for name in AGENT},
 }
 """The flags of ``demoshape reproduce`` that set a domain setting."""
-ANALYZE = {"--beacon-seed": (AnalysisSettings, "beacon_seed")}
+ANALYZE = {
+    "--beacon-seed": (AnalysisSettings, "beacon_seed"),
+    **{"--" + name.replace("_", "-"): (AgentSettings, name) for name in AGENT},
+}
 """``analyze``'s ``--radius`` is one item of ``AnalysisSettings.radii``: checked on its own."""
 RUN_BODY = {
     "maze": (StudyConfig, "maze"),
@@ -67,11 +73,16 @@ RUN_BODY = {
     "seed": (LearningSettings, "seed"),
     "beacon_seed": (StudyConfig, "beacon_seed"),
     "max_steps": (LearningSettings, "max_steps"),
+    **{name: (AgentSettings, name) for name in AGENT},
 }
 """The fields of ``POST /api/runs`` that set a domain setting."""
 DERIVED = {"demos", "radii", "fig6_radius", "fig7_demos"}
 """Run fields whose null default means "derived from the analysis" (docs/jobs.md)."""
-ANALYSIS_BODY = {"radii": (AnalysisSettings, "radii"), "beacon_seed": (AnalysisSettings, "beacon_seed")}
+ANALYSIS_BODY = {
+    "radii": (AnalysisSettings, "radii"),
+    "beacon_seed": (AnalysisSettings, "beacon_seed"),
+    **{name: (AgentSettings, name) for name in AGENT},
+}
 RUN_FORM = {
     "runs": (LearningSettings, "runs"),
     "episodes": (LearningSettings, "episodes"),
@@ -348,10 +359,16 @@ DOC_ROWS = [
     (StudyConfig, "beacon_seed", "`--beacon-seed`", "`beacon_seed`"),
     (AnalysisSettings, "radii", "`analyze --radius` (one)", "analyses: `radii`"),
     (AnalysisSettings, "beacon_seed", "`analyze --beacon-seed`", "analyses: `beacon_seed`"),
+    *(
+        (AgentSettings, name, f"`--{name.replace('_', '-')}` (reproduce, analyze)", f"`{name}` (runs, analyses)")
+        for name in AGENT
+    ),
 ]
 
 
 def _shown(value: Any) -> str:
+    if value == ():
+        return "empty"
     if isinstance(value, tuple):
         return ", ".join(_shown(v) for v in value)
     if isinstance(value, float) and value.is_integer():
@@ -391,3 +408,46 @@ def test_the_docs_tables_are_the_domain_definitions() -> None:
     text = (ROOT / "docs" / "jobs.md").read_text().splitlines()
     for table in (settings_table(), kinds_table()):
         assert all(row in text for row in table), "docs/jobs.md drifted; its table should read:\n" + "\n".join(table)
+
+
+# --- the agent space and L choices round-trip ----------------------------------------------------------------
+
+CHOSEN = AgentSettings(
+    distance_unit=12.5,
+    source_beacons=(10.0, -20.0, 40.0, 0.0, 70.5, 30.0, 5.0, 90.0),
+    count_target="log1p",
+    l_model="nnls",
+    ridge_penalty=0.25,
+    cv_folds=3,
+    cv_seed=8,
+)
+"""Every agent setting away from its default."""
+
+
+def _agent_flags(agent: AgentSettings) -> list[str]:
+    out: list[str] = []
+    for name, value in agent.to_dict().items():
+        text = ",".join(map(repr, value)) if isinstance(value, list) else str(value)
+        out.append(f"--{name.replace('_', '-')}={text}")
+    return out
+
+
+def test_the_agent_choices_round_trip_through_the_cli_and_the_api() -> None:
+    from demoshape.cli import setting_flags
+    from demoshape.server.api.run_config import run_config
+
+    for argv in (["reproduce", "--out", "o"], ["analyze", "--demos-file", "d", "--out", "o", "--radius", "2"]):
+        args = build_parser().parse_args([*argv, *_agent_flags(CHOSEN)])
+        assert AgentSettings(**setting_flags.values(args, AgentSettings)) == CHOSEN, argv[0]
+        assert AgentSettings(**setting_flags.values(build_parser().parse_args(argv), AgentSettings)) == AgentSettings()
+    body = RunIn.model_validate(CHOSEN.to_dict())
+    config, _ = run_config(body, None)  # type: ignore[arg-type]  # no analysis_id: the database is not read
+    assert config.agent == CHOSEN
+    assert StudyConfig.from_dict(config.to_dict()).agent == CHOSEN
+    assert run_config(RunIn.model_validate({}), None)[0].agent == AgentSettings()  # type: ignore[arg-type]
+    analysis = AnalysisIn.model_validate(CHOSEN.to_dict())
+    assert AgentSettings.from_dict({n: getattr(analysis, n) for n in specs(AgentSettings)}) == CHOSEN
+    with pytest.raises(ValidationError):
+        RunIn.model_validate({"l_model": "lasso"})
+    with pytest.raises(ValidationError):
+        AnalysisIn.model_validate({"source_beacons": [0.0] * 9})

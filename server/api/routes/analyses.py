@@ -11,6 +11,8 @@ from typing import Annotated, Any
 from fastapi import APIRouter, Query
 from fastapi.responses import JSONResponse
 
+from demoshape.core.configs import AgentSettings
+from demoshape.core.settings_spec import specs
 from demoshape.server.api.deps import DbDep, Researcher, get_or_404
 from demoshape.server.api.job_documents import analysis_document, job_document
 from demoshape.server.api.job_requests import (
@@ -50,10 +52,15 @@ def submit_analysis(body: AnalysisIn, db: DbDep, idempotency_key: IdempotencyKey
     )
     if not ids:
         raise ApiError(422, "no_demonstrations", "the filter selects no demonstrations")
+    try:
+        agent = AgentSettings.from_dict({name: getattr(body, name) for name in specs(AgentSettings)})
+    except ValueError as exc:
+        raise ApiError(422, "invalid_analysis", str(exc)) from None
     params = {
         "filter": f.model_dump(mode="json"),
         "radii": body.radii,
         "beacon_seed": body.beacon_seed,
+        "agent": agent.to_dict(),
         "episode_ids": ids,
         "request_hash": digest,
     }
