@@ -28,8 +28,10 @@ Kind = setting_fields.choice_type(KINDS, tuple(k.description for k in CONDITION_
 STUDY, LEARNING, SCALE, ANALYSIS, AGENT = (
     specs(c) for c in (StudyConfig, LearningSettings, ValueScale, AnalysisSettings, AgentSettings)
 )
-AGENT_FIELDS: dict[str, Any] = {name: setting_fields.field(spec) for name, spec in AGENT.items()}
-"""The agent space and L choices: the same fields in an analysis and in a run request."""
+AGENT_GROUP = "agent"
+AGENT_FIELDS: dict[str, Any] = {name: setting_fields.field(spec, group=AGENT_GROUP) for name, spec in AGENT.items()}
+"""The agent space and L choices: the same fields in an analysis and in a run request (the forms build them from
+the schema's ``x-group: agent``)."""
 
 
 # --- requests ------------------------------------------------------------------------------------------------

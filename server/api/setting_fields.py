@@ -53,23 +53,37 @@ def _number(kind: Any) -> bool:
     return getattr(kind, "__origin__", None) in (int, float)
 
 
-def field(spec: Spec, *, optional: bool = False, description: str | None = None, item: Any = None) -> tuple[Any, Any]:
+GROUP = "x-group"
+"""Schema keyword naming a group of settings that a dashboard form builds as a whole from the schema."""
+
+
+def field(
+    spec: Spec, *, optional: bool = False, description: str | None = None, item: Any = None, group: str | None = None
+) -> tuple[Any, Any]:
     """``(annotation, FieldInfo)`` for ``pydantic.create_model``.
 
     ``optional``: the default is null, meaning the server derives the value (e.g. from an analysis).
-    ``item``: the type of one value, when it is not the spec's own (a Literal with descriptions)."""
+    ``item``: the type of one value, when it is not the spec's own (a Literal with descriptions).
+    ``group``: written under :data:`GROUP`, so a form can list the group's settings without naming them."""
     b = spec.server_bounds
     text = description or help_text(spec)
     one = item if item is not None else choice_type(spec.choices) if spec.choices else spec.item_type
     checked = bounded(one, ge=b.ge, gt=b.gt, le=b.le, lt=b.lt)
+    extra: dict[str, Any] | None = {GROUP: group} if group else None
     if spec.is_tuple:
         annotation: Any = GenericAlias(list, (checked,))
         default = None if optional else list(spec.default)
-        info = Field(default, description=text, min_length=spec.min_items, max_length=spec.server_max_items)
+        info = Field(
+            default,
+            description=text,
+            min_length=spec.min_items,
+            max_length=spec.server_max_items,
+            json_schema_extra=extra,
+        )
     else:
         annotation = checked
         default = None if optional else spec.default
-        info = Field(default, description=text)
+        info = Field(default, description=text, json_schema_extra=extra)
     return (annotation | None if optional else annotation), info
 
 

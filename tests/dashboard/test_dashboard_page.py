@@ -7,7 +7,7 @@ from pathlib import Path
 
 from playwright.sync_api import ConsoleMessage, Page, expect
 
-from demoshape.core.configs import AnalysisSettings, LearningSettings, StudyConfig
+from demoshape.core.configs import AgentSettings, AnalysisSettings, LearningSettings, StudyConfig
 from demoshape.core.settings_spec import specs
 from tests.dashboard.conftest import submit, wait_job
 from tests.support.live import LiveServer
@@ -61,10 +61,17 @@ def test_token_forms_progress_curves_and_compare(page: Page, dash_server: LiveSe
     )
     page.fill("#a-name", "bots <b>r=2</b>")
     page.fill("#a-radii", "0, 2")
+    # the agent space and L choices: a fieldset built from the schema, with the domain's defaults
+    expect(page.locator("#a-l-model")).to_have_value(specs(AgentSettings)["l_model"].default)
+    expect(page.locator("#a-cv-folds")).to_have_value(str(specs(AgentSettings)["cv_folds"].default))
+    page.select_option("#a-l-model", "nnls")
+    page.fill("#a-distance-unit", "10")
     page.click("#a-submit")
     expect(page.locator("#a-status .progress")).to_have_attribute("aria-valuenow", "100", timeout=60_000)
     page.click("#a-result-link")
     expect(page.locator("#analysis-name")).to_have_text("bots <b>r=2</b>")  # text, not markup
+    expect(page.locator("table.kv")).to_contain_text("nnls")  # the choices are recorded and shown
+    expect(page.locator("#coefficients")).to_contain_text("CV R^2")
     _drawn(page, "analysis-values", "model-fit", "analysis-counts")
     assert _traces(page, "model-fit") == 3 and _traces(page, "analysis-counts") == 2
     _shot(page, screenshots, "analysis")
@@ -76,6 +83,7 @@ def test_token_forms_progress_curves_and_compare(page: Page, dash_server: LiveSe
     learning = specs(LearningSettings)
     expect(page.locator("#r-runs")).to_have_value(str(learning["runs"].default))
     expect(page.locator("#r-alpha")).to_have_value(f"{learning['alpha'].default:g}")
+    expect(page.locator("#r-count-target")).to_have_value(specs(AgentSettings)["count_target"].default)
     checked = page.eval_on_selector_all("input[name=condition]:checked", "els => els.map((e) => e.value)")
     assert checked == list(specs(StudyConfig)["conditions"].default)
     for kind in ("shaping", "rl-value", "flat"):

@@ -277,7 +277,11 @@ NODE_MAIN = """
 import { readFileSync } from "node:fs";
 const settings = await import(process.argv[1]);
 const doc = JSON.parse(readFileSync(0, "utf8"));
-console.log(JSON.stringify({ run: settings.runForm(doc), analysis: settings.analysisForm(doc) }));
+const groups = Object.fromEntries(["/api/runs", "/api/analyses"].map((path) => {
+  const form = settings.groupForm(doc, path, settings.AGENT_GROUP);
+  return [path, { form, defaults: settings.groupValues(form, {}) }];
+}));
+console.log(JSON.stringify({ run: settings.runForm(doc), analysis: settings.analysisForm(doc), groups }));
 """
 
 
@@ -324,6 +328,15 @@ def test_the_dashboard_forms_use_the_domain_defaults_and_bounds(openapi: dict[st
     assert analysis["radiiHint"] == f"comma separated, {radii.server_bounds.ge:g}-{radii.server_bounds.le:g}"
     _expect_input("beacon_seed", analysis["beacon_seed"], specs(AnalysisSettings)["beacon_seed"])
     assert analysis["min_length"] == {"step": "1", "min": "0", "max": "2147483647"}  # the filter's, from the schema
+    for path, group in forms["groups"].items():  # the agent fieldset of both forms, built from the schema alone
+        assert [f["name"] for f in group["form"]] == list(AGENT), path
+        assert group["defaults"] == AgentSettings().to_dict(), path
+        for f in group["form"]:
+            spec = specs(AgentSettings)[f["name"]]
+            if f["kind"] == "number":
+                _expect_input(f["name"], f["attrs"], spec)
+            elif f["kind"] == "choice":
+                assert (tuple(f["options"]), f["value"]) == (spec.choices, spec.default), f["name"]
 
 
 def test_no_dashboard_form_writes_a_setting_default_of_its_own() -> None:

@@ -1,7 +1,8 @@
 // Analyses: the list, and the form that submits one (a demonstration filter and the radii) as a job.
 // The radii's and the beacon seed's defaults and bounds come from /openapi.json (settings.js).
 import { api, badge, card, el, field, fmt, follow, message, onToken, page, progressBar, table, when } from "./common.js";
-import { analysisForm, openapi } from "./settings.js";
+import { AGENT_GROUP, analysisForm, openapi } from "./settings.js";
+import { settingGroup } from "./setting_group.js";
 
 const main = page("Analyses", "Visit counts and the linear model L fitted to a set of demonstrations.");
 
@@ -16,11 +17,13 @@ const radii = el("input", { id: "a-radii", pattern: "[0-9., ]+" });
 const radiiHint = el("span", {});
 const beaconSeed = el("input", { id: "a-beacon-seed", type: "number" });
 const submit = el("button", { type: "submit", id: "a-submit", disabled: true }, "Submit analysis");
+const agent = settingGroup("a", "Agent space and L");
 const status = el("div", { id: "a-status" });
 const form = el("form", { id: "analysis-form", onsubmit: (ev) => { ev.preventDefault(); send(); } },
   el("div", { class: "form-grid" }, field("Name", name), field("Player", player, "exact name"),
     field("Source", source), field("Episodes", success), field("Min. length (ticks)", minLength),
     field("Radii", radii, radiiHint), field("Beacon seed", beaconSeed)),
+  agent.root,
   el("div", { class: "actions" }, submit), status);
 const listBody = el("div", { id: "analysis-list" });
 main.append(card("New analysis", form), card("Analyses", listBody));
@@ -35,7 +38,7 @@ async function send() {
   if (player.value.trim()) filter.player = player.value.trim();
   if (source.value) filter.source = source.value;
   if (minLength.value) filter.min_length = Number(minLength.value);
-  const body = { name: name.value.trim(), filter, radii: values };
+  const body = { name: name.value.trim(), filter, radii: values, ...agent.values() };
   if (beaconSeed.value !== "") body.beacon_seed = Number(beaconSeed.value);
   submit.disabled = true;
   try {
@@ -78,7 +81,9 @@ async function loadList() {
 /** Defaults and bounds from the API's schema; the form is sent only once they are in. */
 async function loadSettings() {
   try {
-    const form = analysisForm(await openapi());
+    const doc = await openapi();
+    const form = analysisForm(doc);
+    agent.load(doc, "/api/analyses", AGENT_GROUP);
     // value attributes: shown unless the researcher has already typed into the input
     radii.setAttribute("value", form.radii);
     radiiHint.textContent = form.radiiHint;

@@ -52,6 +52,8 @@ async function load() {
   head.replaceChildren(el("h2", { id: "analysis-name" }, a.name || a.id),
     table([], [["filter", filterText], ["demonstrations", fmt(a.params.episode_ids.length)],
       ["radii", a.params.radii.join(", ")], ["beacon seed", String(a.params.beacon_seed)],
+      ...Object.entries(a.params.agent || {}).map(([k, v]) => [k.replaceAll("_", " "),
+        Array.isArray(v) ? (v.join(", ") || "-") : String(v)]),
       ["created", when(a.created_at)], ["status", a.job ? badge(a.job.status) : "-"]], "kv"),
     a.job && a.job.status !== "succeeded" ? bar.root : "");
   if (a.job && !["succeeded", "failed", "cancelled"].includes(a.job.status)) {
@@ -64,10 +66,12 @@ async function load() {
     return;
   }
   const keys = Object.keys(a.result.radii).sort((x, y) => Number(x) - Number(y));
-  coefBody.replaceChildren(table(["r", "demos", "b0", "b1", "b2", "b3", "b4", "b5", "R^2"], keys.map((k) => {
+  const cv = (r) => (r.cv_r2 === undefined || r.cv_r2 === null ? "-" : r.cv_r2.toExponential(3));
+  coefBody.replaceChildren(table(["r", "demos", "b0", "b1", "b2", "b3", "b4", "b5", "R^2", "CV R^2"], keys.map((k) => {
     const r = a.result.radii[k];
-    return [k, fmt(r.demos), ...r.coefficients.map((b) => b.toPrecision(4)), r.r2.toExponential(3)];
-  })), el("p", { class: "muted" }, "n ~ b0 + sum_j b_j d_j, d_j = 1/(dist_j^2 + 0.1) to beacon j (eq. 10-11)."));
+    return [k, fmt(r.demos), ...r.coefficients.map((b) => b.toPrecision(4)), r.r2.toExponential(3), cv(r)];
+  })), el("p", { class: "muted" }, "n ~ b0 + sum_j b_j d_j, d_j = 1/((dist_j / unit)^2 + 0.1) to beacon j (eq. 10-11);" +
+    " CV R^2: on held-out states (k-fold)."));
   const keep = radius.value;
   radius.replaceChildren(...keys.map((k) => el("option", { value: k, selected: k === keep || (!keep && k === "2") }, k)));
   if (!maze.options.length) {

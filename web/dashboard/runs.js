@@ -1,7 +1,8 @@
 // Runs: the list, and the form that submits a learning run (maze, conditions, analysis, settings) as a job.
 // The settings' defaults, bounds and the condition kinds come from /openapi.json (settings.js).
 import { api, badge, card, el, field, fmt, follow, message, onToken, page, progressBar, table, when } from "./common.js";
-import { openapi, RUN_NUMBERS, runForm } from "./settings.js";
+import { AGENT_GROUP, openapi, RUN_NUMBERS, runForm } from "./settings.js";
+import { settingGroup } from "./setting_group.js";
 
 const main = page("Runs", "Q-learning in a maze under several transfer conditions, N runs each.");
 
@@ -19,6 +20,7 @@ const numbers = Object.fromEntries(RUN_NUMBERS.map((key) => [key, el("input", { 
 const { runs, episodes, alpha, gamma, epsilon, scale, seed } = numbers;
 let defaultMaze = "";
 const submit = el("button", { type: "submit", id: "r-submit", disabled: true }, "Submit run");
+const agent = settingGroup("r", "Agent space and L");
 const status = el("div", { id: "r-status" });
 const form = el("form", { id: "run-form", onsubmit: (ev) => { ev.preventDefault(); send(); } },
   el("div", { class: "form-grid" }, field("Name", name), field("Maze from", mazeSource), field("Shipped maze", maze),
@@ -27,6 +29,7 @@ const form = el("form", { id: "run-form", onsubmit: (ev) => { ev.preventDefault(
   el("div", { class: "form-grid" }, field("Runs per condition", runs), field("Episodes", episodes),
     field("alpha", alpha), field("gamma", gamma), field("epsilon", epsilon), field("V scale", scale),
     field("Seed", seed)),
+  agent.root,
   el("div", { class: "actions" }, submit), status);
 const listBody = el("div", { id: "run-list" });
 main.append(el("div", { class: "grid" }, card("New run", form), card("Maze", preview)), card("Runs", listBody));
@@ -63,7 +66,7 @@ async function send() {
   }
   const body = { name: name.value.trim(), conditions, runs: Number(runs.value), episodes: Number(episodes.value),
     alpha: Number(alpha.value), gamma: Number(gamma.value), epsilon: Number(epsilon.value),
-    scale: Number(scale.value), seed: Number(seed.value) };
+    scale: Number(scale.value), seed: Number(seed.value), ...agent.values() };
   if (mazeSource.value === "upload") body.layout = layout.value;
   else body.maze = maze.value;
   if (analysis.value) body.analysis_id = analysis.value;
@@ -125,7 +128,9 @@ async function loadList() {
 /** Defaults, bounds and condition kinds from the API's schema; the form is sent only once they are in. */
 async function loadSettings() {
   try {
-    const form = runForm(await openapi());
+    const doc = await openapi();
+    const form = runForm(doc);
+    agent.load(doc, "/api/runs", AGENT_GROUP);
     defaultMaze = form.maze;
     // the value attribute: shown unless the researcher has already typed into the input
     for (const key of RUN_NUMBERS) {

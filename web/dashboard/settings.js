@@ -25,6 +25,9 @@ function field(doc, prop) {
     exclusiveMinimum: branch.exclusiveMinimum,
     exclusiveMaximum: branch.exclusiveMaximum,
     enum: branch.enum,
+    group: p["x-group"] || null,
+    title: p.title || "",
+    description: p.description || "",
     descriptions: branch["x-enum-descriptions"],
     item: branch.items ? field(doc, branch.items) : null,
     fields: branch.properties
@@ -71,6 +74,30 @@ export function analysisForm(doc) {
   return { radii: listText(f.radii), radiiHint: `comma separated, ${r.minimum}-${r.maximum}`,
     beacon_seed: numberInput(f.beacon_seed), min_length: numberInput(f.filter.fields.min_length) };
 }
+
+/** The inputs of a group of settings (``x-group`` in the schema), in schema order: a choice is a select, a list
+ * a comma-separated text, a number an <input type=number>. No page names these settings: a new one appears. */
+export function groupForm(doc, path, group) {
+  const f = requestFields(doc, path);
+  return Object.entries(f).filter(([, x]) => x.group === group).map(([name, x]) => {
+    const common = { name, label: x.title, help: x.description };
+    if (x.enum) return { ...common, kind: "choice", value: x.default, options: x.enum };
+    if (x.type === "array") return { ...common, kind: "list", value: listText(x) };
+    return { ...common, kind: "number", attrs: numberInput(x) };
+  });
+}
+
+/** The request values of a group's inputs ({name: text} as typed): numbers as numbers, lists as arrays. */
+export function groupValues(form, texts) {
+  return Object.fromEntries(form.map((f) => {
+    const text = String(texts[f.name] ?? "").trim();
+    if (f.kind === "list") return [f.name, text.split(/[ ,]+/).filter(Boolean).map(Number)];
+    if (f.kind === "number") return [f.name, Number(text === "" ? f.attrs.value : text)];
+    return [f.name, text || f.value];
+  }));
+}
+
+export const AGENT_GROUP = "agent";
 
 let cached;
 /** The server's OpenAPI document, fetched once per page. */
