@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Annotated, Any, Literal
 from pydantic import BaseModel, Field, create_model
 
 from demoshape.core import maze as maze_mod
-from demoshape.core.configs import AnalysisSettings, LearningSettings, StudyConfig
+from demoshape.core.configs import AgentSettings, AnalysisSettings, LearningSettings, StudyConfig
 from demoshape.core.settings_spec import specs
 from demoshape.core.transfer import CONDITION_KINDS, KINDS, ValueScale
 from demoshape.server.api import setting_fields
@@ -25,7 +25,13 @@ MAX_LAYOUT_CHARS = 250_000
 Kind = setting_fields.choice_type(KINDS, tuple(k.description for k in CONDITION_KINDS))
 """A condition kind, from the domain's registry; its schema lists each kind's description."""
 
-STUDY, LEARNING, SCALE, ANALYSIS = (specs(c) for c in (StudyConfig, LearningSettings, ValueScale, AnalysisSettings))
+STUDY, LEARNING, SCALE, ANALYSIS, AGENT = (
+    specs(c) for c in (StudyConfig, LearningSettings, ValueScale, AnalysisSettings, AgentSettings)
+)
+AGENT_GROUP = "agent"
+AGENT_FIELDS: dict[str, Any] = {name: setting_fields.field(spec, group=AGENT_GROUP) for name, spec in AGENT.items()}
+"""The agent space and L choices: the same fields in an analysis and in a run request (the forms build them from
+the schema's ``x-group: agent``)."""
 
 
 # --- requests ------------------------------------------------------------------------------------------------
@@ -46,11 +52,13 @@ _AnalysisFields: Any = create_model(
     filter=(DemoFilterIn, Field(default_factory=DemoFilterIn)),
     radii=setting_fields.field(ANALYSIS["radii"]),
     beacon_seed=setting_fields.field(ANALYSIS["beacon_seed"]),
+    **AGENT_FIELDS,
 )
 
 
 class AnalysisIn(_AnalysisFields):
-    """An analysis: which demonstrations (a filter), the counting radii and the beacon seed."""
+    """An analysis: which demonstrations (a filter), the counting radii, the beacon seed and the agent space and
+    L choices."""
 
     if TYPE_CHECKING:  # the fields are generated from the settings; pydantic checks them, mypy cannot see them
 
@@ -102,6 +110,7 @@ _run_fields: dict[str, Any] = dict(
     beacon_seed=setting_fields.field(STUDY["beacon_seed"]),
     max_steps=setting_fields.field(LEARNING["max_steps"]),
     baseline=setting_fields.field(STUDY["baseline"]),
+    **AGENT_FIELDS,
 )
 _RunFields: Any = create_model("RunIn", **_run_fields)
 

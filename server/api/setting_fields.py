@@ -36,27 +36,54 @@ def choice_type(values: tuple[str, ...], descriptions: tuple[str, ...] | None = 
     return Annotated[kind, Field(json_schema_extra={ENUM_DESCRIPTIONS: list(descriptions)})]
 
 
-def field(spec: Spec, *, optional: bool = False, description: str | None = None, item: Any = None) -> tuple[Any, Any]:
+def bounded(
+    kind: Any, ge: float | None = None, gt: float | None = None, le: float | None = None, lt: float | None = None
+) -> Any:
+    """``kind`` with its bounds and, for a number, :data:`NUMBER_NOT_BOOL`.
+
+    The bounds sit inside the bool check: pydantic (2.14) writes bounds given beside a validator as ``ge``/``le``
+    into the JSON schema instead of ``minimum``/``maximum``, and the dashboards' forms read the latter.
+    """
+    if any(x is not None for x in (ge, gt, le, lt)):
+        kind = Annotated[kind, Field(ge=ge, gt=gt, le=le, lt=lt)]
+    return Annotated[kind, NUMBER_NOT_BOOL] if kind in (int, float) or _number(kind) else kind
+
+
+def _number(kind: Any) -> bool:
+    return getattr(kind, "__origin__", None) in (int, float)
+
+
+GROUP = "x-group"
+"""Schema keyword naming a group of settings that a dashboard form builds as a whole from the schema."""
+
+
+def field(
+    spec: Spec, *, optional: bool = False, description: str | None = None, item: Any = None, group: str | None = None
+) -> tuple[Any, Any]:
     """``(annotation, FieldInfo)`` for ``pydantic.create_model``.
 
     ``optional``: the default is null, meaning the server derives the value (e.g. from an analysis).
-    ``item``: the type of one value, when it is not the spec's own (a Literal with descriptions)."""
+    ``item``: the type of one value, when it is not the spec's own (a Literal with descriptions).
+    ``group``: written under :data:`GROUP`, so a form can list the group's settings without naming them."""
     b = spec.server_bounds
     text = description or help_text(spec)
     one = item if item is not None else choice_type(spec.choices) if spec.choices else spec.item_type
-    checks = (NUMBER_NOT_BOOL,) if one in (int, float) else ()  # after the bounds, or the schema loses them
+    checked = bounded(one, ge=b.ge, gt=b.gt, le=b.le, lt=b.lt)
+    extra: dict[str, Any] | None = {GROUP: group} if group else None
     if spec.is_tuple:
-        annotation: Any = GenericAlias(list, (Annotated[one, Field(ge=b.ge, gt=b.gt, le=b.le, lt=b.lt), *checks],))
+        annotation: Any = GenericAlias(list, (checked,))
         default = None if optional else list(spec.default)
-        info = Field(default, description=text, min_length=spec.min_items, max_length=spec.server_max_items)
-    elif checks:  # the bounds go beside the check, inside the type, so that an optional number keeps them
-        annotation = Annotated[one, Field(ge=b.ge, gt=b.gt, le=b.le, lt=b.lt), *checks]
-        default = None if optional else spec.default
-        info = Field(default, description=text)
+        info = Field(
+            default,
+            description=text,
+            min_length=spec.min_items,
+            max_length=spec.server_max_items,
+            json_schema_extra=extra,
+        )
     else:
-        annotation = one
+        annotation = checked
         default = None if optional else spec.default
-        info = Field(default, description=text, ge=b.ge, gt=b.gt, le=b.le, lt=b.lt)
+        info = Field(default, description=text, json_schema_extra=extra)
     return (annotation | None if optional else annotation), info
 
 
