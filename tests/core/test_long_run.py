@@ -8,6 +8,7 @@ import pytest
 from demoshape.core import maze
 from demoshape.core.experiment import LearningSettings
 from demoshape.core.study import StudyConfig, results_document, run_study
+from demoshape.core.transfer import KINDS
 
 
 @pytest.mark.slow
@@ -23,7 +24,7 @@ def test_every_condition_ends_at_the_bfs_optimum_on_every_shipped_layout(layout:
     )
     doc = results_document(run_study(config))
     optimal = doc["maze"]["optimal_return"]
-    assert {c["kind"] for c in doc["conditions"]} == {"none", "init", "rl-value", "shaping", "flat", "reward-only"}
+    assert {c["kind"] for c in doc["conditions"]} == set(KINDS)
     for c in doc["conditions"]:
         assert c["greedy_return"] == [optimal] * 4, c["name"]
         assert np.max(c["mean_return"]) <= optimal
