@@ -98,8 +98,20 @@ def _bench(args: argparse.Namespace) -> int:
         print(f"Q-learning kernel, one core : {q['kernel_steps_per_s'] / 1e6:8.1f} M agent-steps/s")
         print(
             f"Q-learning kernel, all cores: {q['parallel_steps_per_s'] / 1e6:8.1f} M agent-steps/s "
-            f"({q['parallel_speedup']:.2f}x one core, {q['threads']} threads)"
+            f"({q['parallel_speedup']:.2f}x one core, {q['threads']} threads, {q['default_lanes']} lanes a thread)"
         )
+        lanes = ", ".join(f"{n}: {rate / 1e6:.1f}" for n, rate in q["lanes_steps_per_s"].items())
+        print(
+            f"{'kernel, ' + str(q['interleaved_lanes']) + ' runs interleaved':<28}: "
+            f"{q['interleaved_steps_per_s'] / 1e6:8.1f} M agent-steps/s (one core; M/s by lanes {lanes})"
+        )
+        if q["c_steps_per_s"] is None:
+            print(f"tight serial C loop         : not measured ({q['c_unavailable']})")
+        else:
+            print(
+                f"tight serial C loop         : {q['c_steps_per_s'] / 1e6:8.1f} M agent-steps/s ({q['c_compiler']}; "
+                f"kernel = {q['kernel_vs_c']:.2f}x C, serial kernel = {q['serial_kernel_vs_c']:.2f}x C)"
+            )
         print(
             f"pure-Python loop            : {q['python_steps_per_s'] / 1e6:8.3f} M agent-steps/s "
             f"(kernel = {q['kernel_vs_python']:.0f}x Python)"

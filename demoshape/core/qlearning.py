@@ -18,28 +18,8 @@ import numba
 import numpy as np
 from numba import njit, prange
 
-_MUL = np.uint64(0x2545F4914F6CDD1D)
-_GOLDEN = np.uint64(0x9E3779B97F4A7C15)
-_UNIT = 1.0 / 9007199254740992.0  # 2**-53
-
-
-@njit(inline="always")
-def _next(state: np.uint64) -> np.uint64:
-    state ^= state >> np.uint64(12)
-    state ^= state << np.uint64(25)
-    state ^= state >> np.uint64(27)
-    return state
-
-
-@njit(inline="always")
-def _uniform(state: np.uint64) -> float:
-    return float((state * _MUL) >> np.uint64(11)) * _UNIT
-
-
-@njit(inline="always")
-def _below(state: np.uint64, n: int) -> np.int64:
-    """An integer in ``[0, n)`` from the high bits (n is at most 4 here)."""
-    return np.int64((((state * _MUL) >> np.uint64(32)) * np.uint64(n)) >> np.uint64(32))
+from demoshape.core.qlearning_lanes import LANES, run_lanes, run_lanes_parallel
+from demoshape.core.xorshift import _MUL, _UNIT, _next
 
 
 def seed_states(seed: int, runs: int) -> np.ndarray:
@@ -171,6 +151,10 @@ def _episodes_parallel(
         )
 
 
+DEFAULT_LANES = 4
+"""Runs interleaved on one core by :func:`learn` (one of ``LANES``): the fastest in ``demoshape bench`` here."""
+
+
 def learn(
     q: np.ndarray,
     rng: np.ndarray,
@@ -185,12 +169,16 @@ def learn(
     n_episodes: int,
     max_steps: int,
     parallel: bool = True,
+    lanes: int | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Continue ``q.shape[0]`` independent runs for ``n_episodes`` episodes each, in place.
 
     ``q`` is ``(runs, states, 4)`` and ``rng`` ``(runs,)`` generator states; both carry over between calls, so
     a long experiment can be cut into blocks (for progress) with the same result as one call. Returns the
     per-episode returns ``(runs, n_episodes)`` and agent steps. An episode that hits ``max_steps`` is cut there.
+
+    ``lanes`` runs advance interleaved on each core (:mod:`demoshape.core.qlearning_lanes`; default
+    ``DEFAULT_LANES``); 1 is the plain serial loop per run. The results are the same bit for bit either way.
     """
     runs = q.shape[0]
     returns = np.zeros((runs, n_episodes))
@@ -201,6 +189,23 @@ def learn(
     if len(goals) != 1:
         raise ValueError(f"the kernel expects exactly one goal state, got {len(goals)}")
     goal = int(goals[0])
+    lanes = DEFAULT_LANES if lanes is None else lanes
+    if lanes not in LANES:
+        raise ValueError(f"lanes must be one of {LANES}, got {lanes}")
+    if lanes > 1 and n_episodes >= 1 and max_steps >= 1 and q.flags.c_contiguous:
+        nxt_c, rew_c, phi_c = np.ascontiguousarray(nxt), np.ascontiguousarray(rew), np.ascontiguousarray(phi)
+        if parallel:
+            chunks = min(runs, numba.get_num_threads())
+            run_lanes_parallel(
+                chunks, lanes, q, rng, nxt_c, rew_c, goal, phi_c, shaped, start, alpha, gamma, epsilon, n_episodes,
+                max_steps, returns, steps,
+            )  # fmt: skip
+        else:
+            run_lanes(
+                lanes, 0, runs, q, rng, nxt_c, rew_c, goal, phi_c, shaped, start, alpha, gamma, epsilon, n_episodes,
+                max_steps, returns, steps,
+            )  # fmt: skip
+        return returns, steps
     if parallel:
         _episodes_parallel(
             q, rng, nxt, rew, goal, phi, shaped, start, alpha, gamma, epsilon, n_episodes, max_steps, returns, steps

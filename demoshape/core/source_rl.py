@@ -16,8 +16,9 @@ import numpy as np
 from numba import njit
 
 from demoshape.core.flappy import Physics
-from demoshape.core.qlearning import _below, _next, _uniform, seed_states
+from demoshape.core.qlearning import seed_states
 from demoshape.core.visits import Domain
+from demoshape.core.xorshift import _below, _next, _uniform
 
 V_STEP = 0.5
 DEATH_REWARD = -100.0

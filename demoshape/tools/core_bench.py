@@ -1,4 +1,10 @@
-"""Throughput figures, each against a reference measured in the same run (``demoshape bench``)."""
+"""Throughput figures, each against a reference measured in the same run (``demoshape bench``).
+
+The one-core figures are measured in CPU time of the calling thread (``time.thread_time``): the kernels and the
+C loop run in that thread, and on a shared machine wall time also counts the time other processes held the core,
+which made same-run ratios swing by 1.5x. Each one-core figure is the best of ``REPEATS`` rounds, the rounds
+alternating the variants so that all see the same conditions. The all-cores figure is wall time.
+"""
 
 from __future__ import annotations
 
@@ -10,32 +16,75 @@ import numpy as np
 
 from demoshape.core import maze as maze_mod
 from demoshape.core import qlearning
+from demoshape.core.qlearning_lanes import LANES
 from demoshape.core.study import bot_demonstrations
 from demoshape.core.visits import Domain, count_visits, count_visits_brute
+from demoshape.tools import c_reference
 
 ALPHA, GAMMA, EPSILON = 0.1, 0.99, 0.05
+REPEATS = 5
+ONE_CORE_RUNS, ONE_CORE_EPISODES = 8, 30
 
 
-def _kernel_rate(maze: maze_mod.Maze, runs: int, episodes: int, parallel: bool) -> float:
+def _kernel_rate(maze: maze_mod.Maze, runs: int, episodes: int, parallel: bool, lanes: int | None = None) -> float:
     nxt, rew, terminal = maze.tables()
     start = maze.index(maze.start)
     q = np.zeros((runs, maze.n_states, 4))
     rng = qlearning.seed_states(1, runs)
-    qlearning.learn(
-        q[:1].copy(), rng[:1].copy(), nxt, rew, terminal, None, start, ALPHA, GAMMA, EPSILON, 1, 1000, parallel=parallel
-    )  # compile outside the timing
+    args = (nxt, rew, terminal, None, start, ALPHA, GAMMA, EPSILON)
+    qlearning.learn(q[:1].copy(), rng[:1].copy(), *args, 1, 1000, parallel=parallel, lanes=lanes)  # compile
     t = time.perf_counter()
-    _, steps = qlearning.learn(
-        q, rng, nxt, rew, terminal, None, start, ALPHA, GAMMA, EPSILON, episodes, 5_000_000, parallel=parallel
-    )
+    _, steps = qlearning.learn(q, rng, *args, episodes, 5_000_000, parallel=parallel, lanes=lanes)
     return float(steps.sum()) / (time.perf_counter() - t)
+
+
+def _one_core_rates(maze: maze_mod.Maze, variants: list[str]) -> dict[str, float]:
+    """Agent-steps per CPU-second of each variant ("C", or "lanes=R" for the kernel), best of REPEATS rounds.
+
+    Every variant does the same work (the same runs, seeds and episodes); the first round also checks that they
+    all end with the same Q tables, which is what makes the ratios compare like with like.
+    """
+    nxt, rew, terminal = maze.tables()
+    start = maze.index(maze.start)
+    args = (nxt, rew, terminal, None, start, ALPHA, GAMMA, EPSILON)
+
+    def once(variant: str) -> tuple[float, np.ndarray]:
+        q = np.zeros((ONE_CORE_RUNS, maze.n_states, 4))
+        rng = qlearning.seed_states(1, ONE_CORE_RUNS)
+        t = time.thread_time()
+        if variant == "C":
+            _, steps = c_reference.learn_c(q, rng, *args, ONE_CORE_EPISODES, 5_000_000)
+        else:
+            lanes = int(variant.removeprefix("lanes="))
+            _, steps = qlearning.learn(q, rng, *args, ONE_CORE_EPISODES, 5_000_000, parallel=False, lanes=lanes)
+        return float(steps.sum()) / max(time.thread_time() - t, 1e-9), q
+
+    for variant in variants:  # compile (numba, cached on disk) and build (C) outside the timing
+        q = np.zeros((1, maze.n_states, 4))
+        if variant == "C":
+            c_reference.learn_c(q, qlearning.seed_states(1, 1), *args, 1, 1000)
+        else:
+            lanes = int(variant.removeprefix("lanes="))
+            qlearning.learn(q, qlearning.seed_states(1, 1), *args, 1, 1000, parallel=False, lanes=lanes)
+    best = dict.fromkeys(variants, 0.0)
+    reference: np.ndarray | None = None
+    for round_ in range(REPEATS):
+        for variant in variants:
+            rate, q = once(variant)
+            if round_ == 0:
+                if reference is None:
+                    reference = q
+                elif not np.array_equal(q, reference):
+                    raise AssertionError(f"{variant} did not do the same work as {variants[0]}")
+            best[variant] = max(best[variant], rate)
+    return best
 
 
 def _python_rate(maze: maze_mod.Maze, max_steps: int) -> float:
     nxt, rew, terminal = maze.tables()
     q = [[0.0] * 4 for _ in range(maze.n_states)]
     seed = int(qlearning.seed_states(1, 1)[0])
-    t = time.perf_counter()
+    t = time.thread_time()
     _, steps, _ = qlearning.learn_python(
         q,
         seed,
@@ -50,15 +99,22 @@ def _python_rate(maze: maze_mod.Maze, max_steps: int) -> float:
         1,
         max_steps,
     )
-    return sum(steps) / (time.perf_counter() - t)
+    return sum(steps) / (time.thread_time() - t)
 
 
 def run_core_bench(maze_name: str = "fig3") -> dict[str, Any]:
     """Kernel on one core, kernel on all cores, the pure-Python loop, and visit counting vs its brute force."""
     maze = maze_mod.load(maze_name)
     threads = numba.get_num_threads()
-    one = _kernel_rate(maze, runs=2, episodes=30, parallel=False)
+    why_no_c = c_reference.available()
+    variants = [f"lanes={n}" for n in LANES] + ([] if why_no_c else ["C"])
+    rates = _one_core_rates(maze, variants)
+    one = rates["lanes=1"]
+    lane_rates = {n: rates[f"lanes={n}"] for n in LANES}
+    best_lanes = max(lane_rates, key=lambda n: lane_rates[n])
+    c_rate = rates.get("C")
     many = _kernel_rate(maze, runs=8 * threads, episodes=30, parallel=True)
+    many_serial = _kernel_rate(maze, runs=8 * threads, episodes=30, parallel=True, lanes=1)
     python = _python_rate(maze, max_steps=300_000)
 
     demos = bot_demonstrations(100)
@@ -81,8 +137,19 @@ def run_core_bench(maze_name: str = "fig3") -> dict[str, Any]:
             "kernel_steps_per_s": one,
             "parallel_steps_per_s": many,
             "python_steps_per_s": python,
-            "parallel_speedup": many / one,
+            "parallel_speedup": many / lane_rates[qlearning.DEFAULT_LANES],
             "kernel_vs_python": one / python,
+            "interleaved_steps_per_s": lane_rates[best_lanes],
+            "interleaved_lanes": best_lanes,
+            "default_lanes": qlearning.DEFAULT_LANES,
+            "lanes_steps_per_s": {str(n): rate for n, rate in lane_rates.items()},
+            "parallel_lanes1_steps_per_s": many_serial,
+            "c_steps_per_s": c_rate,
+            "kernel_vs_c": None if c_rate is None else lane_rates[best_lanes] / c_rate,
+            "serial_kernel_vs_c": None if c_rate is None else one / c_rate,
+            "c_compiler": None if why_no_c else f"{c_reference.compiler()} {' '.join(c_reference.FLAGS[:2])}",
+            "c_unavailable": why_no_c,
+            "timing": "one core: best of 5 rounds in thread CPU time; all cores: wall time",
         },
         "visits": {
             "radius": radius,
