@@ -69,6 +69,7 @@ _SETUP = """    qf = q.reshape(-1)
     goal4 = _U(goal * 4)
     start4 = _U(start * 4)
     queued = lo
+    active = 0
 """
 
 _OPEN = """    run_{L} = -1
@@ -79,6 +80,7 @@ _OPEN = """    run_{L} = -1
         base_{L} = _U(queued) * width
         gen_{L} = rng[queued]
         queued += 1
+        active += 1
     pos_{L} = start4
     total_{L} = 0.0
     count_{L} = 0
@@ -135,12 +137,14 @@ _STEP = """        if run_{L} >= 0:
                 if episode_{L} == n_episodes:
                     rng[run_{L}] = gen_{L}
                     episode_{L} = 0
-                    run_{L} = -1
                     if queued < hi:
                         run_{L} = queued
                         base_{L} = _U(queued) * width
                         gen_{L} = rng[queued]
                         queued += 1
+                    else:
+                        run_{L} = -1
+                        active -= 1
 """
 
 _NAMES = "lo hi q rng nxt rew goal potential shaped start alpha gamma epsilon n_episodes max_steps returns steps"
@@ -212,7 +216,6 @@ def run_lanes_parallel(
 
 
 def _variant(lanes: int) -> str:
-    active = " or ".join(f"run_{lane} >= 0" for lane in range(lanes))
     parts = [
         "\n\n",
         '@njit(cache=True, nogil=True, error_model="numpy")\n',
@@ -220,7 +223,7 @@ def _variant(lanes: int) -> str:
         f'    """Runs ``lo..hi-1`` on {lanes} interleaved lane{"s" if lanes > 1 else ""}."""\n',
         _SETUP,
         *(_OPEN.format(L=lane) for lane in range(lanes)),
-        f"    while {active}:\n" if len(active) <= 112 else f"    while (\n        {active}\n    ):\n",
+        "    while active > 0:\n",
         *(_STEP.format(L=lane) for lane in range(lanes)),
     ]
     return "".join(parts)

@@ -56,6 +56,7 @@ def _lanes1(
     goal4 = _U(goal * 4)
     start4 = _U(start * 4)
     queued = lo
+    active = 0
     run_0 = -1
     base_0 = _U(0)
     gen_0 = _U(1)
@@ -64,11 +65,12 @@ def _lanes1(
         base_0 = _U(queued) * width
         gen_0 = rng[queued]
         queued += 1
+        active += 1
     pos_0 = start4
     total_0 = 0.0
     count_0 = 0
     episode_0 = 0
-    while run_0 >= 0:
+    while active > 0:
         if run_0 >= 0:
             gen_0 = _next(gen_0)
             draw = gen_0 * _MUL
@@ -119,12 +121,14 @@ def _lanes1(
                 if episode_0 == n_episodes:
                     rng[run_0] = gen_0
                     episode_0 = 0
-                    run_0 = -1
                     if queued < hi:
                         run_0 = queued
                         base_0 = _U(queued) * width
                         gen_0 = rng[queued]
                         queued += 1
+                    else:
+                        run_0 = -1
+                        active -= 1
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -155,6 +159,7 @@ def _lanes2(
     goal4 = _U(goal * 4)
     start4 = _U(start * 4)
     queued = lo
+    active = 0
     run_0 = -1
     base_0 = _U(0)
     gen_0 = _U(1)
@@ -163,6 +168,7 @@ def _lanes2(
         base_0 = _U(queued) * width
         gen_0 = rng[queued]
         queued += 1
+        active += 1
     pos_0 = start4
     total_0 = 0.0
     count_0 = 0
@@ -175,11 +181,12 @@ def _lanes2(
         base_1 = _U(queued) * width
         gen_1 = rng[queued]
         queued += 1
+        active += 1
     pos_1 = start4
     total_1 = 0.0
     count_1 = 0
     episode_1 = 0
-    while run_0 >= 0 or run_1 >= 0:
+    while active > 0:
         if run_0 >= 0:
             gen_0 = _next(gen_0)
             draw = gen_0 * _MUL
@@ -230,12 +237,14 @@ def _lanes2(
                 if episode_0 == n_episodes:
                     rng[run_0] = gen_0
                     episode_0 = 0
-                    run_0 = -1
                     if queued < hi:
                         run_0 = queued
                         base_0 = _U(queued) * width
                         gen_0 = rng[queued]
                         queued += 1
+                    else:
+                        run_0 = -1
+                        active -= 1
         if run_1 >= 0:
             gen_1 = _next(gen_1)
             draw = gen_1 * _MUL
@@ -286,12 +295,14 @@ def _lanes2(
                 if episode_1 == n_episodes:
                     rng[run_1] = gen_1
                     episode_1 = 0
-                    run_1 = -1
                     if queued < hi:
                         run_1 = queued
                         base_1 = _U(queued) * width
                         gen_1 = rng[queued]
                         queued += 1
+                    else:
+                        run_1 = -1
+                        active -= 1
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -322,6 +333,7 @@ def _lanes4(
     goal4 = _U(goal * 4)
     start4 = _U(start * 4)
     queued = lo
+    active = 0
     run_0 = -1
     base_0 = _U(0)
     gen_0 = _U(1)
@@ -330,6 +342,7 @@ def _lanes4(
         base_0 = _U(queued) * width
         gen_0 = rng[queued]
         queued += 1
+        active += 1
     pos_0 = start4
     total_0 = 0.0
     count_0 = 0
@@ -342,6 +355,7 @@ def _lanes4(
         base_1 = _U(queued) * width
         gen_1 = rng[queued]
         queued += 1
+        active += 1
     pos_1 = start4
     total_1 = 0.0
     count_1 = 0
@@ -354,6 +368,7 @@ def _lanes4(
         base_2 = _U(queued) * width
         gen_2 = rng[queued]
         queued += 1
+        active += 1
     pos_2 = start4
     total_2 = 0.0
     count_2 = 0
@@ -366,11 +381,12 @@ def _lanes4(
         base_3 = _U(queued) * width
         gen_3 = rng[queued]
         queued += 1
+        active += 1
     pos_3 = start4
     total_3 = 0.0
     count_3 = 0
     episode_3 = 0
-    while run_0 >= 0 or run_1 >= 0 or run_2 >= 0 or run_3 >= 0:
+    while active > 0:
         if run_0 >= 0:
             gen_0 = _next(gen_0)
             draw = gen_0 * _MUL
@@ -421,12 +437,14 @@ def _lanes4(
                 if episode_0 == n_episodes:
                     rng[run_0] = gen_0
                     episode_0 = 0
-                    run_0 = -1
                     if queued < hi:
                         run_0 = queued
                         base_0 = _U(queued) * width
                         gen_0 = rng[queued]
                         queued += 1
+                    else:
+                        run_0 = -1
+                        active -= 1
         if run_1 >= 0:
             gen_1 = _next(gen_1)
             draw = gen_1 * _MUL
@@ -477,12 +495,14 @@ def _lanes4(
                 if episode_1 == n_episodes:
                     rng[run_1] = gen_1
                     episode_1 = 0
-                    run_1 = -1
                     if queued < hi:
                         run_1 = queued
                         base_1 = _U(queued) * width
                         gen_1 = rng[queued]
                         queued += 1
+                    else:
+                        run_1 = -1
+                        active -= 1
         if run_2 >= 0:
             gen_2 = _next(gen_2)
             draw = gen_2 * _MUL
@@ -533,12 +553,14 @@ def _lanes4(
                 if episode_2 == n_episodes:
                     rng[run_2] = gen_2
                     episode_2 = 0
-                    run_2 = -1
                     if queued < hi:
                         run_2 = queued
                         base_2 = _U(queued) * width
                         gen_2 = rng[queued]
                         queued += 1
+                    else:
+                        run_2 = -1
+                        active -= 1
         if run_3 >= 0:
             gen_3 = _next(gen_3)
             draw = gen_3 * _MUL
@@ -589,12 +611,14 @@ def _lanes4(
                 if episode_3 == n_episodes:
                     rng[run_3] = gen_3
                     episode_3 = 0
-                    run_3 = -1
                     if queued < hi:
                         run_3 = queued
                         base_3 = _U(queued) * width
                         gen_3 = rng[queued]
                         queued += 1
+                    else:
+                        run_3 = -1
+                        active -= 1
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -625,6 +649,7 @@ def _lanes8(
     goal4 = _U(goal * 4)
     start4 = _U(start * 4)
     queued = lo
+    active = 0
     run_0 = -1
     base_0 = _U(0)
     gen_0 = _U(1)
@@ -633,6 +658,7 @@ def _lanes8(
         base_0 = _U(queued) * width
         gen_0 = rng[queued]
         queued += 1
+        active += 1
     pos_0 = start4
     total_0 = 0.0
     count_0 = 0
@@ -645,6 +671,7 @@ def _lanes8(
         base_1 = _U(queued) * width
         gen_1 = rng[queued]
         queued += 1
+        active += 1
     pos_1 = start4
     total_1 = 0.0
     count_1 = 0
@@ -657,6 +684,7 @@ def _lanes8(
         base_2 = _U(queued) * width
         gen_2 = rng[queued]
         queued += 1
+        active += 1
     pos_2 = start4
     total_2 = 0.0
     count_2 = 0
@@ -669,6 +697,7 @@ def _lanes8(
         base_3 = _U(queued) * width
         gen_3 = rng[queued]
         queued += 1
+        active += 1
     pos_3 = start4
     total_3 = 0.0
     count_3 = 0
@@ -681,6 +710,7 @@ def _lanes8(
         base_4 = _U(queued) * width
         gen_4 = rng[queued]
         queued += 1
+        active += 1
     pos_4 = start4
     total_4 = 0.0
     count_4 = 0
@@ -693,6 +723,7 @@ def _lanes8(
         base_5 = _U(queued) * width
         gen_5 = rng[queued]
         queued += 1
+        active += 1
     pos_5 = start4
     total_5 = 0.0
     count_5 = 0
@@ -705,6 +736,7 @@ def _lanes8(
         base_6 = _U(queued) * width
         gen_6 = rng[queued]
         queued += 1
+        active += 1
     pos_6 = start4
     total_6 = 0.0
     count_6 = 0
@@ -717,11 +749,12 @@ def _lanes8(
         base_7 = _U(queued) * width
         gen_7 = rng[queued]
         queued += 1
+        active += 1
     pos_7 = start4
     total_7 = 0.0
     count_7 = 0
     episode_7 = 0
-    while run_0 >= 0 or run_1 >= 0 or run_2 >= 0 or run_3 >= 0 or run_4 >= 0 or run_5 >= 0 or run_6 >= 0 or run_7 >= 0:
+    while active > 0:
         if run_0 >= 0:
             gen_0 = _next(gen_0)
             draw = gen_0 * _MUL
@@ -772,12 +805,14 @@ def _lanes8(
                 if episode_0 == n_episodes:
                     rng[run_0] = gen_0
                     episode_0 = 0
-                    run_0 = -1
                     if queued < hi:
                         run_0 = queued
                         base_0 = _U(queued) * width
                         gen_0 = rng[queued]
                         queued += 1
+                    else:
+                        run_0 = -1
+                        active -= 1
         if run_1 >= 0:
             gen_1 = _next(gen_1)
             draw = gen_1 * _MUL
@@ -828,12 +863,14 @@ def _lanes8(
                 if episode_1 == n_episodes:
                     rng[run_1] = gen_1
                     episode_1 = 0
-                    run_1 = -1
                     if queued < hi:
                         run_1 = queued
                         base_1 = _U(queued) * width
                         gen_1 = rng[queued]
                         queued += 1
+                    else:
+                        run_1 = -1
+                        active -= 1
         if run_2 >= 0:
             gen_2 = _next(gen_2)
             draw = gen_2 * _MUL
@@ -884,12 +921,14 @@ def _lanes8(
                 if episode_2 == n_episodes:
                     rng[run_2] = gen_2
                     episode_2 = 0
-                    run_2 = -1
                     if queued < hi:
                         run_2 = queued
                         base_2 = _U(queued) * width
                         gen_2 = rng[queued]
                         queued += 1
+                    else:
+                        run_2 = -1
+                        active -= 1
         if run_3 >= 0:
             gen_3 = _next(gen_3)
             draw = gen_3 * _MUL
@@ -940,12 +979,14 @@ def _lanes8(
                 if episode_3 == n_episodes:
                     rng[run_3] = gen_3
                     episode_3 = 0
-                    run_3 = -1
                     if queued < hi:
                         run_3 = queued
                         base_3 = _U(queued) * width
                         gen_3 = rng[queued]
                         queued += 1
+                    else:
+                        run_3 = -1
+                        active -= 1
         if run_4 >= 0:
             gen_4 = _next(gen_4)
             draw = gen_4 * _MUL
@@ -996,12 +1037,14 @@ def _lanes8(
                 if episode_4 == n_episodes:
                     rng[run_4] = gen_4
                     episode_4 = 0
-                    run_4 = -1
                     if queued < hi:
                         run_4 = queued
                         base_4 = _U(queued) * width
                         gen_4 = rng[queued]
                         queued += 1
+                    else:
+                        run_4 = -1
+                        active -= 1
         if run_5 >= 0:
             gen_5 = _next(gen_5)
             draw = gen_5 * _MUL
@@ -1052,12 +1095,14 @@ def _lanes8(
                 if episode_5 == n_episodes:
                     rng[run_5] = gen_5
                     episode_5 = 0
-                    run_5 = -1
                     if queued < hi:
                         run_5 = queued
                         base_5 = _U(queued) * width
                         gen_5 = rng[queued]
                         queued += 1
+                    else:
+                        run_5 = -1
+                        active -= 1
         if run_6 >= 0:
             gen_6 = _next(gen_6)
             draw = gen_6 * _MUL
@@ -1108,12 +1153,14 @@ def _lanes8(
                 if episode_6 == n_episodes:
                     rng[run_6] = gen_6
                     episode_6 = 0
-                    run_6 = -1
                     if queued < hi:
                         run_6 = queued
                         base_6 = _U(queued) * width
                         gen_6 = rng[queued]
                         queued += 1
+                    else:
+                        run_6 = -1
+                        active -= 1
         if run_7 >= 0:
             gen_7 = _next(gen_7)
             draw = gen_7 * _MUL
@@ -1164,12 +1211,14 @@ def _lanes8(
                 if episode_7 == n_episodes:
                     rng[run_7] = gen_7
                     episode_7 = 0
-                    run_7 = -1
                     if queued < hi:
                         run_7 = queued
                         base_7 = _U(queued) * width
                         gen_7 = rng[queued]
                         queued += 1
+                    else:
+                        run_7 = -1
+                        active -= 1
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
