@@ -3,7 +3,8 @@
 The one-core figures are measured in CPU time of the calling thread (``time.thread_time``): the kernels and the
 C loop run in that thread, and on a shared machine wall time also counts the time other processes held the core,
 which made same-run ratios swing by 1.5x. Each one-core figure is the best of ``REPEATS`` rounds, the rounds
-alternating the variants so that all see the same conditions. The all-cores figure is wall time.
+alternating the variants so that all see the same conditions. The all-cores figures are wall time (best of
+``REPEATS`` too), with the default lanes and with one lane a thread.
 """
 
 from __future__ import annotations
@@ -26,16 +27,21 @@ REPEATS = 5
 ONE_CORE_RUNS, ONE_CORE_EPISODES = 8, 30
 
 
-def _kernel_rate(maze: maze_mod.Maze, runs: int, episodes: int, parallel: bool, lanes: int | None = None) -> float:
+def _parallel_rates(maze: maze_mod.Maze, runs: int, episodes: int, lanes: tuple[int, ...]) -> dict[int, float]:
+    """Agent-steps per wall-second of the threaded kernel for each lane count, best of REPEATS alternating rounds."""
     nxt, rew, terminal = maze.tables()
-    start = maze.index(maze.start)
-    q = np.zeros((runs, maze.n_states, 4))
-    rng = qlearning.seed_states(1, runs)
-    args = (nxt, rew, terminal, None, start, ALPHA, GAMMA, EPSILON)
-    qlearning.learn(q[:1].copy(), rng[:1].copy(), *args, 1, 1000, parallel=parallel, lanes=lanes)  # compile
-    t = time.perf_counter()
-    _, steps = qlearning.learn(q, rng, *args, episodes, 5_000_000, parallel=parallel, lanes=lanes)
-    return float(steps.sum()) / (time.perf_counter() - t)
+    args = (nxt, rew, terminal, None, maze.index(maze.start), ALPHA, GAMMA, EPSILON)
+    best = dict.fromkeys(lanes, 0.0)
+    for n in lanes:  # compile outside the timing
+        qlearning.learn(np.zeros((1, maze.n_states, 4)), qlearning.seed_states(1, 1), *args, 1, 1000, lanes=n)
+    for _ in range(REPEATS):
+        for n in lanes:
+            q = np.zeros((runs, maze.n_states, 4))
+            rng = qlearning.seed_states(1, runs)
+            t = time.perf_counter()
+            _, steps = qlearning.learn(q, rng, *args, episodes, 5_000_000, parallel=True, lanes=n)
+            best[n] = max(best[n], float(steps.sum()) / (time.perf_counter() - t))
+    return best
 
 
 def _one_core_rates(maze: maze_mod.Maze, variants: list[str]) -> dict[str, float]:
@@ -113,8 +119,8 @@ def run_core_bench(maze_name: str = "fig3") -> dict[str, Any]:
     lane_rates = {n: rates[f"lanes={n}"] for n in LANES}
     best_lanes = max(lane_rates, key=lambda n: lane_rates[n])
     c_rate = rates.get("C")
-    many = _kernel_rate(maze, runs=8 * threads, episodes=30, parallel=True)
-    many_serial = _kernel_rate(maze, runs=8 * threads, episodes=30, parallel=True, lanes=1)
+    parallel = _parallel_rates(maze, runs=8 * threads, episodes=30, lanes=(qlearning.DEFAULT_LANES, 1))
+    many, many_serial = parallel[qlearning.DEFAULT_LANES], parallel[1]
     python = _python_rate(maze, max_steps=300_000)
 
     demos = bot_demonstrations(100)
@@ -149,7 +155,7 @@ def run_core_bench(maze_name: str = "fig3") -> dict[str, Any]:
             "serial_kernel_vs_c": None if c_rate is None else one / c_rate,
             "c_compiler": None if why_no_c else f"{c_reference.compiler()} {' '.join(c_reference.FLAGS[:2])}",
             "c_unavailable": why_no_c,
-            "timing": "one core: best of 5 rounds in thread CPU time; all cores: wall time",
+            "timing": f"best of {REPEATS} rounds; one core in thread CPU time, all cores in wall time",
         },
         "visits": {
             "radius": radius,
