@@ -25,7 +25,8 @@ the range), and every run makes exactly the draws and floating-point operations 
 
 Two more things shorten the chain: the tables are read flat with ``uint64`` offsets (``s * 4``: no negative-index
 wraparound and no stride multiply from one step to the next), and the greedy action with its random tie-break is
-picked without a branch on the data (the k-th tied action by prefix counts; k = 0 when one action is best).
+picked without a branch on the data: the mask of tied actions indexes two small tables, how many are tied and
+the k-th of them (k = 0 when one action is best).
 """
 
 from __future__ import annotations
@@ -39,6 +40,13 @@ LANES = {lanes}
 """The lane counts compiled (``demoshape bench`` measures each)."""
 
 _U = np.uint64
+_TIES = np.array([bin(m).count("1") for m in range(16)], dtype=np.uint64)
+"""How many actions are tied for the best, by the 4-bit mask of the tied ones."""
+_PICK = np.array(
+    [[b for b in range(4) if m >> b & 1][k] if k < bin(m).count("1") else 0 for m in range(16) for k in range(4)],
+    dtype=np.uint64,
+)
+"""The k-th tied action (in action order), at ``mask * 4 + k``."""
 '''
 
 _SIGNATURE = """(
@@ -98,13 +106,9 @@ _STEP = """        if run_{L} >= 0:
             q2 = qf[row + _U(2)]
             q3 = qf[row + _U(3)]
             best = max(max(q0, q1), max(q2, q3))
-            t0 = _U(q0 == best)
-            t1 = _U(q1 == best)
-            t2 = _U(q2 == best)
-            t3 = _U(q3 == best)
-            k = ((draw & _U(0x7FF)) * (t0 + t1 + t2 + t3)) >> _U(11)
-            below2 = t0 + t1
-            a = (t1 & _U(t0 == k)) + _U(2) * (t2 & _U(below2 == k)) + _U(3) * (t3 & _U(below2 + t2 == k))
+            tied = _U(q0 == best) | (_U(q1 == best) << _U(1)) | (_U(q2 == best) << _U(2)) | (_U(q3 == best) << _U(3))
+            k = ((draw & _U(0x7FF)) * _TIES[tied]) >> _U(11)
+            a = _PICK[(tied << _U(2)) + k]
             if u < epsilon:
                 a = _U(u / epsilon * 4.0)
             s2 = nx4[s + a]

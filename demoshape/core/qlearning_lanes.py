@@ -12,7 +12,8 @@ the range), and every run makes exactly the draws and floating-point operations 
 
 Two more things shorten the chain: the tables are read flat with ``uint64`` offsets (``s * 4``: no negative-index
 wraparound and no stride multiply from one step to the next), and the greedy action with its random tie-break is
-picked without a branch on the data (the k-th tied action by prefix counts; k = 0 when one action is best).
+picked without a branch on the data: the mask of tied actions indexes two small tables, how many are tied and
+the k-th of them (k = 0 when one action is best).
 """
 
 from __future__ import annotations
@@ -26,6 +27,13 @@ LANES = (1, 2, 4, 8)
 """The lane counts compiled (``demoshape bench`` measures each)."""
 
 _U = np.uint64
+_TIES = np.array([bin(m).count("1") for m in range(16)], dtype=np.uint64)
+"""How many actions are tied for the best, by the 4-bit mask of the tied ones."""
+_PICK = np.array(
+    [[b for b in range(4) if m >> b & 1][k] if k < bin(m).count("1") else 0 for m in range(16) for k in range(4)],
+    dtype=np.uint64,
+)
+"""The k-th tied action (in action order), at ``mask * 4 + k``."""
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -82,13 +90,9 @@ def _lanes1(
             q2 = qf[row + _U(2)]
             q3 = qf[row + _U(3)]
             best = max(max(q0, q1), max(q2, q3))
-            t0 = _U(q0 == best)
-            t1 = _U(q1 == best)
-            t2 = _U(q2 == best)
-            t3 = _U(q3 == best)
-            k = ((draw & _U(0x7FF)) * (t0 + t1 + t2 + t3)) >> _U(11)
-            below2 = t0 + t1
-            a = (t1 & _U(t0 == k)) + _U(2) * (t2 & _U(below2 == k)) + _U(3) * (t3 & _U(below2 + t2 == k))
+            tied = _U(q0 == best) | (_U(q1 == best) << _U(1)) | (_U(q2 == best) << _U(2)) | (_U(q3 == best) << _U(3))
+            k = ((draw & _U(0x7FF)) * _TIES[tied]) >> _U(11)
+            a = _PICK[(tied << _U(2)) + k]
             if u < epsilon:
                 a = _U(u / epsilon * 4.0)
             s2 = nx4[s + a]
@@ -198,13 +202,9 @@ def _lanes2(
             q2 = qf[row + _U(2)]
             q3 = qf[row + _U(3)]
             best = max(max(q0, q1), max(q2, q3))
-            t0 = _U(q0 == best)
-            t1 = _U(q1 == best)
-            t2 = _U(q2 == best)
-            t3 = _U(q3 == best)
-            k = ((draw & _U(0x7FF)) * (t0 + t1 + t2 + t3)) >> _U(11)
-            below2 = t0 + t1
-            a = (t1 & _U(t0 == k)) + _U(2) * (t2 & _U(below2 == k)) + _U(3) * (t3 & _U(below2 + t2 == k))
+            tied = _U(q0 == best) | (_U(q1 == best) << _U(1)) | (_U(q2 == best) << _U(2)) | (_U(q3 == best) << _U(3))
+            k = ((draw & _U(0x7FF)) * _TIES[tied]) >> _U(11)
+            a = _PICK[(tied << _U(2)) + k]
             if u < epsilon:
                 a = _U(u / epsilon * 4.0)
             s2 = nx4[s + a]
@@ -256,13 +256,9 @@ def _lanes2(
             q2 = qf[row + _U(2)]
             q3 = qf[row + _U(3)]
             best = max(max(q0, q1), max(q2, q3))
-            t0 = _U(q0 == best)
-            t1 = _U(q1 == best)
-            t2 = _U(q2 == best)
-            t3 = _U(q3 == best)
-            k = ((draw & _U(0x7FF)) * (t0 + t1 + t2 + t3)) >> _U(11)
-            below2 = t0 + t1
-            a = (t1 & _U(t0 == k)) + _U(2) * (t2 & _U(below2 == k)) + _U(3) * (t3 & _U(below2 + t2 == k))
+            tied = _U(q0 == best) | (_U(q1 == best) << _U(1)) | (_U(q2 == best) << _U(2)) | (_U(q3 == best) << _U(3))
+            k = ((draw & _U(0x7FF)) * _TIES[tied]) >> _U(11)
+            a = _PICK[(tied << _U(2)) + k]
             if u < epsilon:
                 a = _U(u / epsilon * 4.0)
             s2 = nx4[s + a]
@@ -398,13 +394,9 @@ def _lanes4(
             q2 = qf[row + _U(2)]
             q3 = qf[row + _U(3)]
             best = max(max(q0, q1), max(q2, q3))
-            t0 = _U(q0 == best)
-            t1 = _U(q1 == best)
-            t2 = _U(q2 == best)
-            t3 = _U(q3 == best)
-            k = ((draw & _U(0x7FF)) * (t0 + t1 + t2 + t3)) >> _U(11)
-            below2 = t0 + t1
-            a = (t1 & _U(t0 == k)) + _U(2) * (t2 & _U(below2 == k)) + _U(3) * (t3 & _U(below2 + t2 == k))
+            tied = _U(q0 == best) | (_U(q1 == best) << _U(1)) | (_U(q2 == best) << _U(2)) | (_U(q3 == best) << _U(3))
+            k = ((draw & _U(0x7FF)) * _TIES[tied]) >> _U(11)
+            a = _PICK[(tied << _U(2)) + k]
             if u < epsilon:
                 a = _U(u / epsilon * 4.0)
             s2 = nx4[s + a]
@@ -456,13 +448,9 @@ def _lanes4(
             q2 = qf[row + _U(2)]
             q3 = qf[row + _U(3)]
             best = max(max(q0, q1), max(q2, q3))
-            t0 = _U(q0 == best)
-            t1 = _U(q1 == best)
-            t2 = _U(q2 == best)
-            t3 = _U(q3 == best)
-            k = ((draw & _U(0x7FF)) * (t0 + t1 + t2 + t3)) >> _U(11)
-            below2 = t0 + t1
-            a = (t1 & _U(t0 == k)) + _U(2) * (t2 & _U(below2 == k)) + _U(3) * (t3 & _U(below2 + t2 == k))
+            tied = _U(q0 == best) | (_U(q1 == best) << _U(1)) | (_U(q2 == best) << _U(2)) | (_U(q3 == best) << _U(3))
+            k = ((draw & _U(0x7FF)) * _TIES[tied]) >> _U(11)
+            a = _PICK[(tied << _U(2)) + k]
             if u < epsilon:
                 a = _U(u / epsilon * 4.0)
             s2 = nx4[s + a]
@@ -514,13 +502,9 @@ def _lanes4(
             q2 = qf[row + _U(2)]
             q3 = qf[row + _U(3)]
             best = max(max(q0, q1), max(q2, q3))
-            t0 = _U(q0 == best)
-            t1 = _U(q1 == best)
-            t2 = _U(q2 == best)
-            t3 = _U(q3 == best)
-            k = ((draw & _U(0x7FF)) * (t0 + t1 + t2 + t3)) >> _U(11)
-            below2 = t0 + t1
-            a = (t1 & _U(t0 == k)) + _U(2) * (t2 & _U(below2 == k)) + _U(3) * (t3 & _U(below2 + t2 == k))
+            tied = _U(q0 == best) | (_U(q1 == best) << _U(1)) | (_U(q2 == best) << _U(2)) | (_U(q3 == best) << _U(3))
+            k = ((draw & _U(0x7FF)) * _TIES[tied]) >> _U(11)
+            a = _PICK[(tied << _U(2)) + k]
             if u < epsilon:
                 a = _U(u / epsilon * 4.0)
             s2 = nx4[s + a]
@@ -572,13 +556,9 @@ def _lanes4(
             q2 = qf[row + _U(2)]
             q3 = qf[row + _U(3)]
             best = max(max(q0, q1), max(q2, q3))
-            t0 = _U(q0 == best)
-            t1 = _U(q1 == best)
-            t2 = _U(q2 == best)
-            t3 = _U(q3 == best)
-            k = ((draw & _U(0x7FF)) * (t0 + t1 + t2 + t3)) >> _U(11)
-            below2 = t0 + t1
-            a = (t1 & _U(t0 == k)) + _U(2) * (t2 & _U(below2 == k)) + _U(3) * (t3 & _U(below2 + t2 == k))
+            tied = _U(q0 == best) | (_U(q1 == best) << _U(1)) | (_U(q2 == best) << _U(2)) | (_U(q3 == best) << _U(3))
+            k = ((draw & _U(0x7FF)) * _TIES[tied]) >> _U(11)
+            a = _PICK[(tied << _U(2)) + k]
             if u < epsilon:
                 a = _U(u / epsilon * 4.0)
             s2 = nx4[s + a]
@@ -766,13 +746,9 @@ def _lanes8(
             q2 = qf[row + _U(2)]
             q3 = qf[row + _U(3)]
             best = max(max(q0, q1), max(q2, q3))
-            t0 = _U(q0 == best)
-            t1 = _U(q1 == best)
-            t2 = _U(q2 == best)
-            t3 = _U(q3 == best)
-            k = ((draw & _U(0x7FF)) * (t0 + t1 + t2 + t3)) >> _U(11)
-            below2 = t0 + t1
-            a = (t1 & _U(t0 == k)) + _U(2) * (t2 & _U(below2 == k)) + _U(3) * (t3 & _U(below2 + t2 == k))
+            tied = _U(q0 == best) | (_U(q1 == best) << _U(1)) | (_U(q2 == best) << _U(2)) | (_U(q3 == best) << _U(3))
+            k = ((draw & _U(0x7FF)) * _TIES[tied]) >> _U(11)
+            a = _PICK[(tied << _U(2)) + k]
             if u < epsilon:
                 a = _U(u / epsilon * 4.0)
             s2 = nx4[s + a]
@@ -824,13 +800,9 @@ def _lanes8(
             q2 = qf[row + _U(2)]
             q3 = qf[row + _U(3)]
             best = max(max(q0, q1), max(q2, q3))
-            t0 = _U(q0 == best)
-            t1 = _U(q1 == best)
-            t2 = _U(q2 == best)
-            t3 = _U(q3 == best)
-            k = ((draw & _U(0x7FF)) * (t0 + t1 + t2 + t3)) >> _U(11)
-            below2 = t0 + t1
-            a = (t1 & _U(t0 == k)) + _U(2) * (t2 & _U(below2 == k)) + _U(3) * (t3 & _U(below2 + t2 == k))
+            tied = _U(q0 == best) | (_U(q1 == best) << _U(1)) | (_U(q2 == best) << _U(2)) | (_U(q3 == best) << _U(3))
+            k = ((draw & _U(0x7FF)) * _TIES[tied]) >> _U(11)
+            a = _PICK[(tied << _U(2)) + k]
             if u < epsilon:
                 a = _U(u / epsilon * 4.0)
             s2 = nx4[s + a]
@@ -882,13 +854,9 @@ def _lanes8(
             q2 = qf[row + _U(2)]
             q3 = qf[row + _U(3)]
             best = max(max(q0, q1), max(q2, q3))
-            t0 = _U(q0 == best)
-            t1 = _U(q1 == best)
-            t2 = _U(q2 == best)
-            t3 = _U(q3 == best)
-            k = ((draw & _U(0x7FF)) * (t0 + t1 + t2 + t3)) >> _U(11)
-            below2 = t0 + t1
-            a = (t1 & _U(t0 == k)) + _U(2) * (t2 & _U(below2 == k)) + _U(3) * (t3 & _U(below2 + t2 == k))
+            tied = _U(q0 == best) | (_U(q1 == best) << _U(1)) | (_U(q2 == best) << _U(2)) | (_U(q3 == best) << _U(3))
+            k = ((draw & _U(0x7FF)) * _TIES[tied]) >> _U(11)
+            a = _PICK[(tied << _U(2)) + k]
             if u < epsilon:
                 a = _U(u / epsilon * 4.0)
             s2 = nx4[s + a]
@@ -940,13 +908,9 @@ def _lanes8(
             q2 = qf[row + _U(2)]
             q3 = qf[row + _U(3)]
             best = max(max(q0, q1), max(q2, q3))
-            t0 = _U(q0 == best)
-            t1 = _U(q1 == best)
-            t2 = _U(q2 == best)
-            t3 = _U(q3 == best)
-            k = ((draw & _U(0x7FF)) * (t0 + t1 + t2 + t3)) >> _U(11)
-            below2 = t0 + t1
-            a = (t1 & _U(t0 == k)) + _U(2) * (t2 & _U(below2 == k)) + _U(3) * (t3 & _U(below2 + t2 == k))
+            tied = _U(q0 == best) | (_U(q1 == best) << _U(1)) | (_U(q2 == best) << _U(2)) | (_U(q3 == best) << _U(3))
+            k = ((draw & _U(0x7FF)) * _TIES[tied]) >> _U(11)
+            a = _PICK[(tied << _U(2)) + k]
             if u < epsilon:
                 a = _U(u / epsilon * 4.0)
             s2 = nx4[s + a]
@@ -998,13 +962,9 @@ def _lanes8(
             q2 = qf[row + _U(2)]
             q3 = qf[row + _U(3)]
             best = max(max(q0, q1), max(q2, q3))
-            t0 = _U(q0 == best)
-            t1 = _U(q1 == best)
-            t2 = _U(q2 == best)
-            t3 = _U(q3 == best)
-            k = ((draw & _U(0x7FF)) * (t0 + t1 + t2 + t3)) >> _U(11)
-            below2 = t0 + t1
-            a = (t1 & _U(t0 == k)) + _U(2) * (t2 & _U(below2 == k)) + _U(3) * (t3 & _U(below2 + t2 == k))
+            tied = _U(q0 == best) | (_U(q1 == best) << _U(1)) | (_U(q2 == best) << _U(2)) | (_U(q3 == best) << _U(3))
+            k = ((draw & _U(0x7FF)) * _TIES[tied]) >> _U(11)
+            a = _PICK[(tied << _U(2)) + k]
             if u < epsilon:
                 a = _U(u / epsilon * 4.0)
             s2 = nx4[s + a]
@@ -1056,13 +1016,9 @@ def _lanes8(
             q2 = qf[row + _U(2)]
             q3 = qf[row + _U(3)]
             best = max(max(q0, q1), max(q2, q3))
-            t0 = _U(q0 == best)
-            t1 = _U(q1 == best)
-            t2 = _U(q2 == best)
-            t3 = _U(q3 == best)
-            k = ((draw & _U(0x7FF)) * (t0 + t1 + t2 + t3)) >> _U(11)
-            below2 = t0 + t1
-            a = (t1 & _U(t0 == k)) + _U(2) * (t2 & _U(below2 == k)) + _U(3) * (t3 & _U(below2 + t2 == k))
+            tied = _U(q0 == best) | (_U(q1 == best) << _U(1)) | (_U(q2 == best) << _U(2)) | (_U(q3 == best) << _U(3))
+            k = ((draw & _U(0x7FF)) * _TIES[tied]) >> _U(11)
+            a = _PICK[(tied << _U(2)) + k]
             if u < epsilon:
                 a = _U(u / epsilon * 4.0)
             s2 = nx4[s + a]
@@ -1114,13 +1070,9 @@ def _lanes8(
             q2 = qf[row + _U(2)]
             q3 = qf[row + _U(3)]
             best = max(max(q0, q1), max(q2, q3))
-            t0 = _U(q0 == best)
-            t1 = _U(q1 == best)
-            t2 = _U(q2 == best)
-            t3 = _U(q3 == best)
-            k = ((draw & _U(0x7FF)) * (t0 + t1 + t2 + t3)) >> _U(11)
-            below2 = t0 + t1
-            a = (t1 & _U(t0 == k)) + _U(2) * (t2 & _U(below2 == k)) + _U(3) * (t3 & _U(below2 + t2 == k))
+            tied = _U(q0 == best) | (_U(q1 == best) << _U(1)) | (_U(q2 == best) << _U(2)) | (_U(q3 == best) << _U(3))
+            k = ((draw & _U(0x7FF)) * _TIES[tied]) >> _U(11)
+            a = _PICK[(tied << _U(2)) + k]
             if u < epsilon:
                 a = _U(u / epsilon * 4.0)
             s2 = nx4[s + a]
@@ -1172,13 +1124,9 @@ def _lanes8(
             q2 = qf[row + _U(2)]
             q3 = qf[row + _U(3)]
             best = max(max(q0, q1), max(q2, q3))
-            t0 = _U(q0 == best)
-            t1 = _U(q1 == best)
-            t2 = _U(q2 == best)
-            t3 = _U(q3 == best)
-            k = ((draw & _U(0x7FF)) * (t0 + t1 + t2 + t3)) >> _U(11)
-            below2 = t0 + t1
-            a = (t1 & _U(t0 == k)) + _U(2) * (t2 & _U(below2 == k)) + _U(3) * (t3 & _U(below2 + t2 == k))
+            tied = _U(q0 == best) | (_U(q1 == best) << _U(1)) | (_U(q2 == best) << _U(2)) | (_U(q3 == best) << _U(3))
+            k = ((draw & _U(0x7FF)) * _TIES[tied]) >> _U(11)
+            a = _PICK[(tied << _U(2)) + k]
             if u < epsilon:
                 a = _U(u / epsilon * 4.0)
             s2 = nx4[s + a]

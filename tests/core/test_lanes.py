@@ -68,6 +68,7 @@ def test_every_run_on_lanes_equals_the_python_reference(
     runs = 5  # not a multiple of the lanes: lanes take the next run, and some idle at the end
     phi = np.linspace(0, 3, m.n_states) if shaped else None
     q0 = np.random.default_rng(2).normal(size=(runs, m.n_states, 4)).round(1)  # rounding makes ties
+    q0[::2] = 0.0  # and runs 0, 2, 4 start with all four actions tied everywhere
     q = q0.copy()
     rng = qlearning.seed_states(4, runs)
     ref = _reference(q0, rng.copy(), m, phi, epsilon, [7, 5], cut)
