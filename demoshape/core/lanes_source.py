@@ -9,7 +9,8 @@ real source file); tests/core/test_lanes.py checks it is what :func:`render` mak
 
 from __future__ import annotations
 
-LANES = (1, 2, 4, 8)
+LANES = (2, 4, 8)
+"""One lane is the plain serial kernel of qlearning.py (measured faster than a one-lane variant of this loop)."""
 
 _HEADER = '''"""The Q-learning kernel advancing R independent runs interleaved in one loop on one core ("lanes").
 
@@ -37,7 +38,7 @@ from numba import njit, prange
 from demoshape.core.xorshift import _MUL, _UNIT, _next
 
 LANES = {lanes}
-"""The lane counts compiled (``demoshape bench`` measures each)."""
+"""The lane counts compiled here (``demoshape bench`` measures each, and one lane: the serial kernel)."""
 
 _U = np.uint64
 _TIES = np.array([bin(m).count("1") for m in range(16)], dtype=np.uint64)
@@ -224,7 +225,7 @@ def _variant(lanes: int) -> str:
         "\n\n",
         '@njit(cache=True, nogil=True, error_model="numpy")\n',
         f"def _lanes{lanes}" + _SIGNATURE,
-        f'    """Runs ``lo..hi-1`` on {lanes} interleaved lane{"s" if lanes > 1 else ""}."""\n',
+        f'    """Runs ``lo..hi-1`` on {lanes} interleaved lanes."""\n',
         _SETUP,
         *(_OPEN.format(L=lane) for lane in range(lanes)),
         "    while active > 0:\n",

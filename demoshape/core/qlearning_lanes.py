@@ -23,8 +23,8 @@ from numba import njit, prange
 
 from demoshape.core.xorshift import _MUL, _UNIT, _next
 
-LANES = (1, 2, 4, 8)
-"""The lane counts compiled (``demoshape bench`` measures each)."""
+LANES = (2, 4, 8)
+"""The lane counts compiled here (``demoshape bench`` measures each, and one lane: the serial kernel)."""
 
 _U = np.uint64
 _TIES = np.array([bin(m).count("1") for m in range(16)], dtype=np.uint64)
@@ -34,105 +34,6 @@ _PICK = np.array(
     dtype=np.uint64,
 )
 """The k-th tied action (in action order), at ``mask * 4 + k``."""
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _lanes1(
-    lo: int,
-    hi: int,
-    q: np.ndarray,
-    rng: np.ndarray,
-    nxt: np.ndarray,
-    rew: np.ndarray,
-    goal: int,
-    potential: np.ndarray,
-    shaped: bool,
-    start: int,
-    alpha: float,
-    gamma: float,
-    epsilon: float,
-    n_episodes: int,
-    max_steps: int,
-    returns: np.ndarray,
-    steps: np.ndarray,
-) -> None:  # pragma: no cover - compiled
-    """Runs ``lo..hi-1`` on 1 interleaved lane."""
-    qf = q.reshape(-1)
-    nx4 = nxt.reshape(-1).astype(np.uint64) * _U(4)
-    rewf = rew.reshape(-1)
-    width = _U(q.shape[1] * 4)
-    goal4 = _U(goal * 4)
-    start4 = _U(start * 4)
-    queued = lo
-    active = 0
-    run_0 = -1
-    base_0 = _U(0)
-    gen_0 = _U(1)
-    if queued < hi:
-        run_0 = queued
-        base_0 = _U(queued) * width
-        gen_0 = rng[queued]
-        queued += 1
-        active += 1
-    pos_0 = start4
-    total_0 = 0.0
-    count_0 = 0
-    episode_0 = 0
-    while active > 0:
-        if run_0 >= 0:
-            gen_0 = _next(gen_0)
-            draw = gen_0 * _MUL
-            u = float(draw >> _U(11)) * _UNIT
-            s = pos_0
-            row = base_0 + s
-            q0 = qf[row]
-            q1 = qf[row + _U(1)]
-            q2 = qf[row + _U(2)]
-            q3 = qf[row + _U(3)]
-            best = max(max(q0, q1), max(q2, q3))
-            tied = _U(q0 == best) | (_U(q1 == best) << _U(1)) | (_U(q2 == best) << _U(2)) | (_U(q3 == best) << _U(3))
-            k = ((draw & _U(0x7FF)) * _TIES[tied]) >> _U(11)
-            a = _PICK[(tied << _U(2)) + k]
-            if u < epsilon:
-                a = _U(u / epsilon * 4.0)
-            s2 = nx4[s + a]
-            r = rewf[s + a]
-            total_0 += r
-            count_0 += 1
-            end = False
-            if s2 == goal4:
-                target = r
-                if shaped:
-                    target -= potential[s >> _U(2)]
-                qf[row + a] += alpha * (target - qf[row + a])
-                end = True
-            else:
-                nrow = base_0 + s2
-                m = max(max(qf[nrow], qf[nrow + _U(1)]), max(qf[nrow + _U(2)], qf[nrow + _U(3)]))
-                target = r + gamma * m
-                if shaped:
-                    target += gamma * potential[s2 >> _U(2)] - potential[s >> _U(2)]
-                qf[row + a] += alpha * (target - qf[row + a])
-                pos_0 = s2
-                end = count_0 == max_steps
-            if end:
-                returns[run_0, episode_0] = total_0
-                steps[run_0, episode_0] = count_0
-                total_0 = 0.0
-                count_0 = 0
-                pos_0 = start4
-                episode_0 += 1
-                if episode_0 == n_episodes:
-                    rng[run_0] = gen_0
-                    episode_0 = 0
-                    if queued < hi:
-                        run_0 = queued
-                        base_0 = _U(queued) * width
-                        gen_0 = rng[queued]
-                        queued += 1
-                    else:
-                        run_0 = -1
-                        active -= 1
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -1195,27 +1096,7 @@ def run_lanes(
     Needs a C-contiguous ``q`` ``(runs, states, 4)``, ``n_episodes >= 1`` and ``max_steps >= 1`` (the caller,
     :func:`demoshape.core.qlearning.learn`, sends the other cases to the serial kernel).
     """
-    if lanes == 1:
-        _lanes1(
-            lo,
-            hi,
-            q,
-            rng,
-            nxt,
-            rew,
-            goal,
-            potential,
-            shaped,
-            start,
-            alpha,
-            gamma,
-            epsilon,
-            n_episodes,
-            max_steps,
-            returns,
-            steps,
-        )
-    elif lanes == 2:
+    if lanes == 2:
         _lanes2(
             lo,
             hi,

@@ -113,10 +113,10 @@ def run_core_bench(maze_name: str = "fig3") -> dict[str, Any]:
     maze = maze_mod.load(maze_name)
     threads = numba.get_num_threads()
     why_no_c = c_reference.available()
-    variants = [f"lanes={n}" for n in LANES] + ([] if why_no_c else ["C"])
+    variants = [f"lanes={n}" for n in (1, *LANES)] + ([] if why_no_c else ["C"])
     rates = _one_core_rates(maze, variants)
     one = rates["lanes=1"]
-    lane_rates = {n: rates[f"lanes={n}"] for n in LANES}
+    lane_rates = {n: rates[f"lanes={n}"] for n in (1, *LANES)}
     best_lanes = max(lane_rates, key=lambda n: lane_rates[n])
     c_rate = rates.get("C")
     parallel = _parallel_rates(maze, runs=8 * threads, episodes=30, lanes=(qlearning.DEFAULT_LANES, 1))

@@ -57,7 +57,7 @@ def _reference(
     return np.array(qs), np.array(rets), np.array(steps), np.array(ends, dtype=np.uint64)
 
 
-@pytest.mark.parametrize("lanes", qlearning_lanes.LANES)
+@pytest.mark.parametrize("lanes", (1, *qlearning_lanes.LANES))
 @pytest.mark.parametrize(("shaped", "epsilon", "cut"), [(False, 0.0, 20_000), (True, 0.1, 20_000), (False, 0.5, 40)])
 @pytest.mark.parametrize("parallel", [False, True])
 def test_every_run_on_lanes_equals_the_python_reference(
