@@ -23,7 +23,7 @@ from demoshape.core.visits import Domain, count_visits, count_visits_brute
 from demoshape.tools import c_reference
 
 ALPHA, GAMMA, EPSILON = 0.1, 0.99, 0.05
-REPEATS = 5
+REPEATS = 9
 ONE_CORE_RUNS, ONE_CORE_EPISODES = 8, 30
 
 
