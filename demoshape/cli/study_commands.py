@@ -28,7 +28,7 @@ def add_commands(sub: argparse._SubParsersAction[Any]) -> None:
         p, LearningSettings, ("seed", "alpha", "gamma", "epsilon"), seed="It also seeds the demonstrator's games."
     )
     setting_flags.add_all(p, ValueScale, ("scale", "offset"))
-    setting_flags.add_all(p, StudyConfig, ("beacon_seed", "baseline"))
+    setting_flags.add_all(p, StudyConfig, ("beacon_seed", "beacon_draws", "baseline"))
     setting_flags.add_all(p, AgentSettings, specs(AgentSettings))
     p.add_argument("--out", required=True, help="output folder")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -115,6 +115,25 @@ def _print_summary(doc: dict[str, Any]) -> None:
         print()
         print(scorecard_table.text(doc))
         print(textwrap.fill(scorecard_table.caption(doc, chosen[0]), width=118))
+    if doc.get("draws"):
+        print()
+        _print_draws(doc["draws"])
+
+
+def _print_draws(draws: dict[str, Any]) -> None:
+    """The spread of the per-draw means across beacon draws beside the runs' spread within a draw."""
+    print(f"beacon draws: {draws['count']} placements ({draws['seed_rule']})")
+    print(
+        f"{'condition':24s} {'ep 1 mean':>11s} {'sd draws':>9s} {'sd runs':>9s} {'summed mean':>12s} "
+        f"{'sd draws':>9s} {'sd runs':>9s} {'summed range':>21s}"
+    )
+    for c in draws["conditions"]:
+        e, t = c["episode_1"], c["summed"]
+        span = f"{t['min']:.0f}..{t['max']:.0f}"
+        print(
+            f"{c['name']:24s} {e['mean']:11.0f} {e['sd']:9.0f} {e['run_sd']:9.0f} {t['mean']:12.0f} "
+            f"{t['sd']:9.0f} {t['run_sd']:9.0f} {span:>21s}"
+        )
 
 
 def _analyze(args: argparse.Namespace) -> int:

@@ -16,7 +16,7 @@ from dataclasses import asdict, dataclass, field
 from typing import Any
 
 from demoshape.core.settings_spec import Bounds, check, like, setting
-from demoshape.core.transfer import KINDS, ValueScale
+from demoshape.core.transfer import KINDS, NEEDS_MODEL, ValueScale
 
 
 @dataclass(frozen=True)
@@ -144,6 +144,11 @@ class StudyConfig:
     """Seeds the demonstrator's games when no demonstrations are given."""
     source_rl_ticks: int = setting(10_000_000, ge=1)
     """Ticks of Q-learning in the source task for ``rl-value``."""
+    beacon_draws: int = setting(1, ge=1, server=Bounds(le=20))
+    """Independent placements of the four random beacons the study is run over, in both tasks (draw 0 is the
+    study as configured; draw j >= 1 uses ``beacon_seed + j`` for the source task and the same seed for random
+    open maze cells). K draws cost up to K studies; results.json's ``draws`` reports the spread across draws
+    beside the spread across runs."""
     baseline: str = setting("")
     """The condition the transfer scorecard compares every condition with (``none`` is shown too); empty:
     ``reward-only`` if the study runs it, else ``none``, else its first condition."""
@@ -190,8 +195,11 @@ class StudyConfig:
 
     @property
     def units(self) -> int:
-        """Run-episodes the study computes: its progress total."""
-        return len(plan(self)[1]) * self.learning.runs * self.learning.episodes
+        """Run-episodes the study computes: its progress total (draws >= 1 rerun only what the beacons change)."""
+        wanted = plan(self)[1]
+        placed = sum(1 for _, kind, *_ in wanted if kind in NEEDS_MODEL)
+        per_run = self.learning.runs * self.learning.episodes
+        return (len(wanted) + (self.beacon_draws - 1) * placed) * per_run
 
 
 def plan(config: StudyConfig) -> tuple[list[tuple[int, float]], list[tuple[str, str, int | None, float | None]]]:

@@ -12,13 +12,13 @@ table (``next_state``, ``reward``), which the learner and the tests both use.
 from __future__ import annotations
 
 from collections import deque
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from importlib import resources
 from typing import Literal, get_args
 
 import numpy as np
 
-from demoshape.core.agent_space import AgentSpace, beacons_around
+from demoshape.core.agent_space import N_BEACONS, AgentSpace, beacons_around
 
 FREE, CLIFF, WALL, START, GOAL = ".", "C", "W", "S", "G"
 BEACON_CHARS = "12345"
@@ -187,6 +187,25 @@ def parse(text: str, name: str = "layout", beacon_seed: int = 0) -> Maze:
             "from the start without crossing walls or cliffs"
         )
     return maze
+
+
+def with_random_beacons(maze: Maze, seed: int) -> Maze:
+    """The maze with its four non-goal beacons moved to seeded random open cells; beacon 5 stays where it is.
+
+    A beacon draw (``beacon_draws``) asks whether a result depends on where the researcher happened to put the
+    beacons: the layout's cells ``1``-``4`` are one such choice, this is another. The four cells are distinct,
+    open (neither wall nor cliff) and never the goal or beacon 5's cell; the same seed gives the same cells. The
+    grid itself is unchanged (a beacon cell is free ground), so the learning tables are the same.
+    """
+    fifth = maze.agent_space.beacons[-1]
+    taken = {maze.index(maze.goal), maze.index((int(fifth[0]), int(fifth[1])))}
+    candidates = [s for s in np.flatnonzero(maze.open_cells()) if int(s) not in taken]
+    if len(candidates) < N_BEACONS - 1:
+        raise LayoutError(f"{maze.name}: {len(candidates)} free open cells, {N_BEACONS - 1} beacons to place")
+    chosen = np.random.default_rng(seed).choice(np.asarray(candidates), size=N_BEACONS - 1, replace=False)
+    cells = np.array([maze.cell(int(s)) for s in chosen], dtype=float)
+    space = replace(maze.agent_space, beacons=np.vstack([cells, fifth]))
+    return replace(maze, agent_space=space)
 
 
 def load(name_or_path: str) -> Maze:

@@ -12,11 +12,12 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
 
+from demoshape.core import draws as beacon_draws
 from demoshape.core import maze as maze_mod
 from demoshape.core import scorecard, statistics
 from demoshape.core.analysis import Analysis, analyze, analyze_rl, successful
@@ -38,7 +39,7 @@ from demoshape.core.experiment import (
 from demoshape.core.flappy import Physics
 from demoshape.core.maze import Maze
 from demoshape.core.results_format import FORMAT_VERSION, per_run_document
-from demoshape.core.transfer import condition_values
+from demoshape.core.transfer import NEEDS_MODEL, condition_values
 
 StudyProgress = Callable[[str, int, int], None]
 """Called with (what is running, units done, units in all); units are run-episodes."""
@@ -92,6 +93,8 @@ class StudyResult:
     rl_analysis: Analysis | None
     conditions: list[ConditionResult]
     wall_s: float
+    draws: list[beacon_draws.Draw] = field(default_factory=list)
+    """With ``beacon_draws`` > 1, every draw's per-run summaries (draw 0 is this result's own); else empty."""
 
     def condition(self, name: str) -> ConditionResult:
         """The result of the condition called ``name``."""
@@ -106,17 +109,19 @@ def run_study(
     runs_per_block: int | None = None,
     on_condition: Callable[[StudyResult], None] | None = None,
 ) -> StudyResult:
-    """The whole study.
+    """The whole study, over ``config.beacon_draws`` beacon placements (:mod:`.draws`).
 
     ``executor`` computes the blocks of runs (``runs_per_block``, default all runs of a condition in one block);
     a progress callback that raises stops the study between episode blocks; ``on_condition`` sees the partial
-    result after each condition (for live views).
+    result after each condition of draw 0 (for live views). Draw 0 is the study as configured and is what the
+    result holds; draws 1.. run after it, one condition after another through the same executor, and only their
+    per-run summaries are kept (``draws``).
     """
     began = time.perf_counter()
     maze = maze_mod.parse(config.layout, name=config.maze) if config.layout else maze_mod.load(config.maze)
     if config.agent.distance_unit != 1.0:  # the maze reads its beacons in the unit L was fitted in
         maze = replace(maze, agent_space=replace(maze.agent_space, unit=config.agent.distance_unit))
-    analyses_wanted, wanted = plan(config)
+    analyses_wanted, _ = plan(config)
     need = max([d for d, _ in analyses_wanted], default=0)
     if demos is None:
         demos = bot_demonstrations(need, seed=config.demo_seed)
@@ -124,37 +129,98 @@ def run_study(
     if len(wins) < need:
         raise ValueError(f"the study needs {need} successful demonstrations, the file has {len(wins)}")
     used = list(demos) if need == 0 else list(demos)[: list(demos).index(wins[need - 1]) + 1]
-    analyses = {
-        (d, r): analyze(wins[:d], r, beacon_seed=config.beacon_seed, agent=config.agent) for d, r in analyses_wanted
-    }
-    rl = None
-    if "rl-value" in config.conditions:
-        physics = wins[0].physics if wins else Physics()
-        rl = analyze_rl(
-            physics, config.beacon_seed, ticks=config.source_rl_ticks, seed=config.learning.seed, agent=config.agent
-        )
-    total = len(wanted) * config.learning.runs * config.learning.episodes
-    finished = 0
-    results: list[ConditionResult] = []
-    for name, kind, d, r in wanted:
-        model = None
-        if kind == "rl-value" and rl is not None:
-            model = rl.model
-        elif d is not None and r is not None:
-            model = analyses[(d, r)].model
-        values = condition_values(kind, maze, model, config.value_scale, config.learning.gamma)
-        cond = Condition(name, kind, d, r, values)
+    run = _DrawRunner(config, used, progress, executor, runs_per_block, began)
+    result = run.draw(config, maze, {}, on_condition)
+    if config.beacon_draws > 1:
+        kept = {c.condition.name: c for c in result.conditions if c.condition.kind not in NEEDS_MODEL}
+        result.draws = [_draw_summary(0, config.beacon_seed, result)]
+        for j in range(1, config.beacon_draws):
+            seed = beacon_draws.draw_seed(config.beacon_seed, j)
+            drawn_maze = beacon_draws.draw_maze(maze, config.beacon_seed, j)
+            drawn = run.draw(replace(config, beacon_seed=seed), drawn_maze, kept, label=f"draw {j}: ")
+            result.draws.append(_draw_summary(j, seed, drawn))
+        result.wall_s = time.perf_counter() - began
+    return result
 
-        def tick(done: int, _all: int, name: str = name, base: int = finished) -> None:
-            if progress:
-                progress(name, base + done, total)
 
-        todo = blocks(maze, cond, config.learning, runs_per_block or config.learning.runs)
-        results.append(merge(cond, config.learning, executor(todo, tick)))
-        finished += config.learning.runs * config.learning.episodes
-        if on_condition is not None:
-            on_condition(StudyResult(config, maze, used, analyses, rl, list(results), time.perf_counter() - began))
-    return StudyResult(config, maze, used, analyses, rl, results, time.perf_counter() - began)
+@dataclass
+class _DrawRunner:
+    """Runs the conditions of one draw, counting progress over every draw of the study."""
+
+    config: StudyConfig
+    used: list[Demonstration]
+    progress: StudyProgress | None
+    executor: Executor
+    runs_per_block: int | None
+    began: float
+    finished: int = 0
+
+    def draw(
+        self,
+        config: StudyConfig,
+        maze: Maze,
+        kept: dict[str, ConditionResult],
+        on_condition: Callable[[StudyResult], None] | None = None,
+        label: str = "",
+    ) -> StudyResult:
+        """One study at ``config``'s beacon seed in ``maze``; conditions in ``kept`` are reused, not rerun."""
+        analyses_wanted, wanted = plan(config)
+        wins = successful(self.used)
+        analyses = {
+            (d, r): analyze(wins[:d], r, beacon_seed=config.beacon_seed, agent=config.agent) for d, r in analyses_wanted
+        }
+        rl = None
+        if "rl-value" in config.conditions:
+            physics = wins[0].physics if wins else Physics()
+            rl = analyze_rl(
+                physics, config.beacon_seed, ticks=config.source_rl_ticks, seed=config.learning.seed, agent=config.agent
+            )
+        total = self.config.units
+        results: list[ConditionResult] = []
+        for name, kind, d, r in wanted:
+            if name in kept:
+                results.append(kept[name])
+                continue
+            model = None
+            if kind == "rl-value" and rl is not None:
+                model = rl.model
+            elif d is not None and r is not None:
+                model = analyses[(d, r)].model
+            values = condition_values(kind, maze, model, config.value_scale, config.learning.gamma)
+            cond = Condition(name, kind, d, r, values)
+
+            def tick(done: int, _all: int, name: str = name, base: int = self.finished) -> None:
+                if self.progress:
+                    self.progress(label + name, base + done, total)
+
+            todo = blocks(maze, cond, config.learning, self.runs_per_block or config.learning.runs)
+            results.append(merge(cond, config.learning, self.executor(todo, tick)))
+            self.finished += config.learning.runs * config.learning.episodes
+            if on_condition is not None:
+                on_condition(self._result(config, maze, analyses, rl, results))
+        return self._result(config, maze, analyses, rl, results)
+
+    def _result(
+        self,
+        config: StudyConfig,
+        maze: Maze,
+        analyses: dict[tuple[int, float], Analysis],
+        rl: Analysis | None,
+        results: list[ConditionResult],
+    ) -> StudyResult:
+        return StudyResult(config, maze, self.used, analyses, rl, list(results), time.perf_counter() - self.began)
+
+
+def _draw_summary(draw: int, seed: int, result: StudyResult) -> beacon_draws.Draw:
+    first = next(iter(result.analyses.values()), result.rl_analysis)
+    return beacon_draws.Draw(
+        draw,
+        seed,
+        first.agent_space.to_list() if first is not None else [],
+        result.maze.agent_space.to_list(),
+        {c.condition.name: c.returns[:, 0].copy() for c in result.conditions},
+        {c.condition.name: c.returns.sum(axis=1) for c in result.conditions},
+    )
 
 
 def _finite_or_none(values: np.ndarray) -> list[float | None]:
@@ -266,6 +332,7 @@ def results_document(result: StudyResult) -> dict[str, Any]:
             "agent_steps_per_s": steps / learn_s if learn_s > 0 else 0.0,
         },
         "scorecard": scorecard_document(result),
+        **({"draws": beacon_draws.draws_document(result.draws)} if result.draws else {}),
     }
 
 

@@ -108,6 +108,7 @@ _run_fields: dict[str, Any] = dict(
     **{name: setting_fields.field(SCALE[name]) for name in ("scale", "offset")},
     seed=setting_fields.field(LEARNING["seed"], description=f"{LEARNING['seed'].help} It also seeds the demonstrator."),
     beacon_seed=setting_fields.field(STUDY["beacon_seed"]),
+    beacon_draws=setting_fields.field(STUDY["beacon_draws"]),
     max_steps=setting_fields.field(LEARNING["max_steps"]),
     baseline=setting_fields.field(STUDY["baseline"]),
     **AGENT_FIELDS,

@@ -66,6 +66,7 @@ def run_config(body: RunIn, db: Session) -> tuple[StudyConfig, list[str] | None]
             value_scale=ValueScale(**_given(body, ValueScale)),
             agent=AgentSettings.from_dict(_given(body, AgentSettings)),
             beacon_seed=body.beacon_seed,
+            beacon_draws=body.beacon_draws,
             demo_seed=body.seed,
             baseline=body.baseline,
         )

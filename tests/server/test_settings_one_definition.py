@@ -48,6 +48,7 @@ REPRODUCE = {
     "--scale": (ValueScale, "scale"),
     "--offset": (ValueScale, "offset"),
     "--beacon-seed": (StudyConfig, "beacon_seed"),
+    "--beacon-draws": (StudyConfig, "beacon_draws"),
     "--baseline": (StudyConfig, "baseline"),
     **{"--" + name.replace("_", "-"): (AgentSettings, name) for name in AGENT},
 }
@@ -73,6 +74,7 @@ RUN_BODY = {
     "offset": (ValueScale, "offset"),
     "seed": (LearningSettings, "seed"),
     "beacon_seed": (StudyConfig, "beacon_seed"),
+    "beacon_draws": (StudyConfig, "beacon_draws"),
     "max_steps": (LearningSettings, "max_steps"),
     "baseline": (StudyConfig, "baseline"),
     **{name: (AgentSettings, name) for name in AGENT},
@@ -93,6 +95,7 @@ RUN_FORM = {
     "epsilon": (LearningSettings, "epsilon"),
     "scale": (ValueScale, "scale"),
     "seed": (LearningSettings, "seed"),
+    "beacon_draws": (StudyConfig, "beacon_draws"),
 }
 """The number inputs of the dashboard's run form."""
 
@@ -372,6 +375,7 @@ DOC_ROWS = [
     (ValueScale, "scale", "`--scale`", "`scale`"),
     (ValueScale, "offset", "`--offset`", "`offset`"),
     (StudyConfig, "beacon_seed", "`--beacon-seed`", "`beacon_seed`"),
+    (StudyConfig, "beacon_draws", "`--beacon-draws`", "`beacon_draws`"),
     (StudyConfig, "baseline", "`--baseline`", "`baseline`"),
     (AnalysisSettings, "radii", "`analyze --radius` (one)", "analyses: `radii`"),
     (AnalysisSettings, "beacon_seed", "`analyze --beacon-seed`", "analyses: `beacon_seed`"),

@@ -17,7 +17,7 @@ const uploadBox = el("div", { class: "wide", hidden: true }, field("Layout", lay
 const analysis = el("select", { id: "r-analysis" }, el("option", { value: "" }, "scripted demonstrator (no analysis)"));
 const conditionBox = el("div", { class: "checks", id: "r-conditions" });
 const numbers = Object.fromEntries(RUN_NUMBERS.map((key) => [key, el("input", { id: `r-${key}`, type: "number" })]));
-const { runs, episodes, alpha, gamma, epsilon, scale, seed } = numbers;
+const { runs, episodes, alpha, gamma, epsilon, scale, seed, beacon_draws: beaconDraws } = numbers;
 let defaultMaze = "";
 const submit = el("button", { type: "submit", id: "r-submit", disabled: true }, "Submit run");
 const agent = settingGroup("r", "Agent space and L");
@@ -28,7 +28,7 @@ const form = el("form", { id: "run-form", onsubmit: (ev) => { ev.preventDefault(
   el("fieldset", {}, el("legend", {}, "Conditions"), conditionBox),
   el("div", { class: "form-grid" }, field("Runs per condition", runs), field("Episodes", episodes),
     field("alpha", alpha), field("gamma", gamma), field("epsilon", epsilon), field("V scale", scale),
-    field("Seed", seed)),
+    field("Seed", seed), field("Beacon draws", beaconDraws, "K placements of the beacons: K times the work")),
   agent.root,
   el("div", { class: "actions" }, submit), status);
 const listBody = el("div", { id: "run-list" });
@@ -66,7 +66,8 @@ async function send() {
   }
   const body = { name: name.value.trim(), conditions, runs: Number(runs.value), episodes: Number(episodes.value),
     alpha: Number(alpha.value), gamma: Number(gamma.value), epsilon: Number(epsilon.value),
-    scale: Number(scale.value), seed: Number(seed.value), ...agent.values() };
+    scale: Number(scale.value), seed: Number(seed.value), beacon_draws: Number(beaconDraws.value),
+    ...agent.values() };
   if (mazeSource.value === "upload") body.layout = layout.value;
   else body.maze = maze.value;
   if (analysis.value) body.analysis_id = analysis.value;

@@ -55,7 +55,7 @@ export const choices = (f) => f.item.enum.map((value, i) => ({
   value, description: (f.item.descriptions || [])[i] || "", checked: (f.default || []).includes(value),
 }));
 
-export const RUN_NUMBERS = ["runs", "episodes", "alpha", "gamma", "epsilon", "scale", "seed"];
+export const RUN_NUMBERS = ["runs", "episodes", "alpha", "gamma", "epsilon", "scale", "seed", "beacon_draws"];
 
 /** Everything the run form takes from the schema. */
 export function runForm(doc) {
