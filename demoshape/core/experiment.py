@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from demoshape.core import qlearning
+from demoshape.core import greedy_optimum, qlearning
 from demoshape.core.configs import LearningSettings as LearningSettings  # defined there, re-exported
 from demoshape.core.maze import Maze
 from demoshape.core.transfer import start_for
@@ -49,6 +49,12 @@ class ConditionResult:
     wall_s: float
     truncated: int
     """Episodes cut at ``max_steps`` (their returns are partial)."""
+    greedy_episodes: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
+    """``(boundaries,)``: the episodes after which the greedy policies were evaluated (every ``block``)."""
+    greedy_curve: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    """``(runs, boundaries)`` greedy return from the start at each boundary; NaN where it never arrives."""
+    closest_curve: np.ndarray = field(default_factory=lambda: np.zeros((0, 0), dtype=np.int64))
+    """``(runs, boundaries)`` least BFS distance to the goal the greedy walk visits (:mod:`.greedy_optimum`)."""
 
 
 @dataclass(frozen=True)
@@ -77,6 +83,9 @@ class BlockResult:
     q_sum: np.ndarray
     """Q summed over the block's runs (summed, so that blocks merge into the mean)."""
     wall_s: float
+    greedy_episodes: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
+    greedy_curve: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    closest_curve: np.ndarray = field(default_factory=lambda: np.zeros((0, 0), dtype=np.int64))
 
 
 def blocks(maze: Maze, condition: Condition, settings: LearningSettings, runs_per_block: int) -> list[RunBlock]:
@@ -103,6 +112,10 @@ def run_block(block: RunBlock, progress: Progress | None = None, parallel: bool 
     rng = generator_states(settings, block.first, block.count)
     returns = np.zeros((block.count, settings.episodes))
     steps = np.zeros((block.count, settings.episodes), dtype=np.int64)
+    dist = greedy_optimum.goal_distances(maze)
+    evaluated: list[int] = []
+    curve: list[np.ndarray] = []
+    closest: list[np.ndarray] = []
     began = time.perf_counter()
     done = 0
     while done < settings.episodes:
@@ -125,12 +138,26 @@ def run_block(block: RunBlock, progress: Progress | None = None, parallel: bool 
         returns[:, done : done + n] = r
         steps[:, done : done + n] = s
         done += n
+        ret, near = greedy_optimum.greedy_outcomes(q, nxt, rew, terminal, maze.index(maze.start), dist)
+        evaluated.append(done)
+        curve.append(ret)
+        closest.append(near)
         if progress:
             progress(done * block.count, settings.episodes * block.count)
     greedy = np.array(
         [qlearning.greedy_return(q[i], nxt, rew, terminal, maze.index(maze.start)) for i in range(block.count)]
     )
-    return BlockResult(block.first, returns, steps, greedy, q.sum(axis=0), time.perf_counter() - began)
+    return BlockResult(
+        block.first,
+        returns,
+        steps,
+        greedy,
+        q.sum(axis=0),
+        time.perf_counter() - began,
+        np.asarray(evaluated, dtype=np.int64),
+        np.column_stack(curve) if curve else np.zeros((block.count, 0)),
+        np.column_stack(closest) if closest else np.zeros((block.count, 0), dtype=np.int64),
+    )
 
 
 def merge(condition: Condition, settings: LearningSettings, parts: list[BlockResult]) -> ConditionResult:
@@ -148,6 +175,9 @@ def merge(condition: Condition, settings: LearningSettings, parts: list[BlockRes
         sum((b.q_sum for b in parts), np.zeros_like(parts[0].q_sum)) / settings.runs,
         sum(b.wall_s for b in parts),
         int((steps >= settings.max_steps).sum()),
+        parts[0].greedy_episodes,
+        np.vstack([b.greedy_curve for b in parts]),
+        np.vstack([b.closest_curve for b in parts]),
     )
 
 

@@ -18,8 +18,8 @@ from typing import Any
 import numpy as np
 
 from demoshape.core import draws as beacon_draws
+from demoshape.core import greedy_optimum, scorecard, statistics
 from demoshape.core import maze as maze_mod
-from demoshape.core import scorecard, statistics
 from demoshape.core.analysis import Analysis, analyze, analyze_rl, successful
 from demoshape.core.configs import StudyConfig as StudyConfig  # defined there, re-exported
 from demoshape.core.configs import plan as plan
@@ -228,11 +228,15 @@ def _finite_or_none(values: np.ndarray) -> list[float | None]:
 
 
 def condition_document(
-    c: ConditionResult, baseline: ConditionResult | None, rng_state: np.ndarray | None = None
+    c: ConditionResult,
+    baseline: ConditionResult | None,
+    rng_state: np.ndarray | None = None,
+    maze: Maze | None = None,
 ) -> dict[str, Any]:
     """One condition's curves, totals and policy as JSON; with a baseline, where it beats it (per episode).
 
-    With ``rng_state`` (the runs' start states) it keeps every run too (``per_run``, format 2).
+    With ``rng_state`` (the runs' start states) it keeps every run too (``per_run``, format 2); with the
+    ``maze``, when its greedy policies reach the optimum (``greedy_optimum``).
     """
     curve = statistics.curve(c.returns)
     totals = c.returns.sum(axis=1)
@@ -263,6 +267,14 @@ def condition_document(
     }
     if baseline is not None and baseline is not c:
         doc["vs_none"] = statistics.compare(c.returns, baseline.returns)
+    if maze is not None and c.greedy_curve.size:
+        doc["greedy_optimum"] = greedy_optimum.greedy_optimum_document(
+            c.greedy_curve,
+            c.closest_curve,
+            c.greedy_episodes,
+            maze.optimal_return(),
+            int(greedy_optimum.goal_distances(maze)[maze.index(maze.start)]),
+        )
     if rng_state is not None:
         doc["per_run"] = per_run_document(c.returns, c.steps, rng_state)
     return doc
@@ -324,7 +336,7 @@ def results_document(result: StudyResult) -> dict[str, Any]:
             "episode_ids": [d.episode_id for d in result.demos],
         },
         "analyses": analyses,
-        "conditions": [condition_document(c, baseline, rng_state) for c in result.conditions],
+        "conditions": [condition_document(c, baseline, rng_state, m) for c in result.conditions],
         "timing": {
             "wall_s": result.wall_s,
             "learning_s": learn_s,
