@@ -115,9 +115,30 @@ def _print_summary(doc: dict[str, Any]) -> None:
         print()
         print(scorecard_table.text(doc))
         print(textwrap.fill(scorecard_table.caption(doc, chosen[0]), width=118))
+    if any("greedy_optimum" in c for c in doc["conditions"]):
+        print()
+        _print_greedy(doc)
     if doc.get("draws"):
         print()
         _print_draws(doc["draws"])
+
+
+def _print_greedy(doc: dict[str, Any]) -> None:
+    """Runs whose greedy policy reaches the optimum (and when, at block resolution), and the walk's progress."""
+    print("greedy policy from the start, evaluated every block of episodes (block resolution):")
+    print(f"{'condition':24s} {'optimal':>9s} {'first (median)':>15s} {'reaching':>9s} {'progress':>9s}")
+    for c in doc["conditions"]:
+        g = c.get("greedy_optimum")
+        if not g:
+            continue
+        runs = len(g["first_optimal"])
+        firsts = sorted(f for f in g["first_optimal"] if f is not None)
+        median = f"{firsts[len(firsts) // 2]}" if firsts else "-"
+        progress = g["mean_progress"][-1] if g["mean_progress"] else 0.0
+        print(
+            f"{c['name']:24s} {g['runs_optimal']:>4d}/{runs:<4d} {median:>15s} "
+            f"{g['runs_reaching']:>4d}/{runs:<4d} {progress:9.3f}"
+        )
 
 
 def _print_draws(draws: dict[str, Any]) -> None:

@@ -131,8 +131,9 @@ def test_reproduce_and_analyze_from_the_command_line(tmp_path: Path, capsys: pyt
     printed = capsys.readouterr().out
     assert "scorecard against reward-only (threshold" in printed and "scorecard against none" in printed
     assert "IQM [95 % CI]" in printed
-    # each condition: a row of the curves' table and one of each scorecard table
-    assert sum(line.startswith("init d=5 r=2 ") for line in printed.splitlines()) == 3
+    # each condition: a row of the curves' table, one of each scorecard table and one of the greedy optimum's
+    assert sum(line.startswith("init d=5 r=2 ") for line in printed.splitlines()) == 4
+    assert "greedy policy from the start, evaluated every block of episodes (block resolution)" in printed
     assert "<script src" not in report.replace(' type="text/javascript"', "")  # plotly.js is inlined
     # its demonstrations feed both commands again
     again = tmp_path / "again"
