@@ -83,6 +83,7 @@ def test_token_forms_progress_curves_and_compare(page: Page, dash_server: LiveSe
     learning = specs(LearningSettings)
     expect(page.locator("#r-runs")).to_have_value(str(learning["runs"].default))
     expect(page.locator("#r-alpha")).to_have_value(f"{learning['alpha'].default:g}")
+    expect(page.locator("#r-beacon_draws")).to_have_value(str(specs(StudyConfig)["beacon_draws"].default))
     expect(page.locator("#r-count-target")).to_have_value(specs(AgentSettings)["count_target"].default)
     checked = page.eval_on_selector_all("input[name=condition]:checked", "els => els.map((e) => e.value)")
     assert checked == list(specs(StudyConfig)["conditions"].default)
