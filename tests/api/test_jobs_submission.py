@@ -177,6 +177,20 @@ def test_the_same_idempotency_key_gives_the_same_job(client: TestClient) -> None
             "too_much_work",
             "1000000000 run-episodes asked; at most 50000000 per run",
         ),
+        (  # K beacon draws rerun the conditions that read beacons K - 1 more times: the limit counts them
+            "/api/runs",
+            {
+                "runs": 1000,
+                "episodes": 10_000,
+                "conditions": ["none", "init"],
+                "demos": [5],
+                "radii": [2],
+                "beacon_draws": 20,
+            },
+            422,
+            "too_much_work",
+            "210000000 run-episodes asked; at most 50000000 per run",
+        ),
         (
             "/api/runs",
             {"baseline": "init", "conditions": ["none", "reward-only"]},
@@ -224,3 +238,11 @@ def test_a_run_on_an_uploaded_layout_is_accepted(tmp_path: Any) -> None:
         assert r.status_code == 202, r.text
         run = c.get(r.json()["links"]["run"], headers=AUTH).json()
         assert run["name"] == "corridor" and run["params"]["config"]["layout"] == layout
+
+
+def test_a_run_records_its_beacon_draws(tmp_path: Any) -> None:
+    with open_client(tmp_path) as c:
+        r = _submit(c, "/api/runs", {"conditions": ["none"], "runs": 1, "episodes": 1, "beacon_draws": 3})
+        assert r.status_code == 202, r.text
+        run = c.get(r.json()["links"]["run"], headers=AUTH).json()
+        assert run["params"]["config"]["beacon_draws"] == 3
