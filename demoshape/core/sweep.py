@@ -111,7 +111,12 @@ class Cell:
 
 def config_key(config: StudyConfig) -> str:
     """16 hex digits of the SHA-256 of the config's canonical JSON."""
-    text = json.dumps(config.to_dict(), sort_keys=True, separators=(",", ":"))
+    return document_key(config.to_dict())
+
+
+def document_key(config: Mapping[str, Any]) -> str:
+    """:func:`config_key` of a results document's ``config`` (so a stored cell is recognised by its content)."""
+    text = json.dumps(config, sort_keys=True, separators=(",", ":"))
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
