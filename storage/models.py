@@ -79,6 +79,7 @@ class JobKind(StrEnum):
 
     ANALYSIS = "analysis"
     RUN = "run"
+    SWEEP = "sweep"
 
 
 JOB_STATUSES = tuple(JobStatus)
@@ -238,3 +239,38 @@ class Run(Base):
     result: Mapped[dict[str, Any] | None] = mapped_column(JSON)
     job_id: Mapped[str | None] = mapped_column(ForeignKey("jobs.id", ondelete="SET NULL"), index=True)
     created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+
+
+class Sweep(Base):
+    """A base study and the settings it varies (``params``: ``base`` config, ``grid`` or ``cells``), run as one job.
+
+    Its cells are planned at submission (:class:`SweepCell`); each finished cell is a :class:`Run` of its own.
+    """
+
+    __tablename__ = "sweeps"
+
+    id: Mapped[str] = mapped_column(String(32), primary_key=True)
+    name: Mapped[str] = mapped_column(String(128))
+    params: Mapped[dict[str, Any]] = mapped_column(JSON)
+    job_id: Mapped[str | None] = mapped_column(ForeignKey("jobs.id", ondelete="SET NULL"), index=True)
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+
+
+class SweepCell(Base):
+    """One cell of a sweep: its settings, and once finished its scorecard summary and the run holding its results.
+
+    A restarted sweep job skips the cells that have a run (their key is the hash of the cell's config).
+    """
+
+    __tablename__ = "sweep_cells"
+    __table_args__ = (UniqueConstraint("sweep_id", "key", name="uq_sweep_cells_sweep_id_key"),)
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    sweep_id: Mapped[str] = mapped_column(ForeignKey("sweeps.id", ondelete="CASCADE"), index=True)
+    key: Mapped[str] = mapped_column(String(32))
+    position: Mapped[int] = mapped_column(Integer)
+    """The cell's place in the sweep's order."""
+    settings: Mapped[dict[str, Any]] = mapped_column(JSON)
+    summary: Mapped[dict[str, Any] | None] = mapped_column(JSON)
+    run_id: Mapped[str | None] = mapped_column(ForeignKey("runs.id", ondelete="SET NULL"))
+    finished_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True))

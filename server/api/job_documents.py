@@ -34,6 +34,9 @@ def _links(job: Job) -> dict[str, str]:
         links["run"] = f"/api/runs/{target}"
         links["results"] = f"/api/runs/{target}/results.json"
         links["dashboard"] = f"/dashboard/run.html?id={target}"
+    if job.kind == "sweep" and target:
+        links["sweep"] = f"/api/sweeps/{target}"
+        links["dashboard"] = f"/dashboard/sweep.html?id={target}"
     return links
 
 
@@ -108,3 +111,44 @@ def run_document(row: Any, job: Job | None) -> dict[str, Any]:
         "has_results": row.result is not None,
         "partial": bool(row.result and row.result.get("partial")),
     }
+
+
+def sweep_document(row: Any, job: Job | None, cells: list[Any] | None, counts: tuple[int, int]) -> dict[str, Any]:
+    """A sweep as :class:`SweepOut` (with ``cells``) or as an item of a list (without)."""
+    params = {k: v for k, v in row.params.items() if k not in ("request_hash", "target_id", "episode_ids")}
+    params["demonstrations"] = None if row.params.get("episode_ids") is None else len(row.params["episode_ids"])
+    out: dict[str, Any] = {
+        "id": row.id,
+        "name": row.name,
+        "params": params,
+        "job": job_document(job) if job else None,
+        "created_at": iso(row.created_at),
+        "cells_done": counts[0],
+        "cells_total": counts[1],
+    }
+    if cells is not None:
+        running = job is not None and job.status == "running"
+        items = []
+        for c in cells:
+            status = "done" if c.run_id is not None else "running" if running else "pending"
+            running = running and status == "done"  # the first unfinished cell of a running job is the one running
+            links = {}
+            if c.run_id is not None:
+                links = {
+                    "run": f"/api/runs/{c.run_id}",
+                    "results": f"/api/runs/{c.run_id}/results.json",
+                    "dashboard": f"/dashboard/run.html?id={c.run_id}",
+                }
+            items.append(
+                {
+                    "key": c.key,
+                    "settings": c.settings,
+                    "status": status,
+                    "summary": c.summary,
+                    "run_id": c.run_id,
+                    "finished_at": iso(c.finished_at),
+                    "links": links,
+                }
+            )
+        out["cells"] = items
+    return out

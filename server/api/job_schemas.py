@@ -124,6 +124,22 @@ class RunIn(_RunFields):
         def __getattr__(self, name: str) -> Any: ...
 
 
+class SweepIn(BaseModel):
+    """A sweep: a base run (``POST /api/runs``'s body) and either a grid (setting -> values; every combination
+    is a cell) or an explicit list of cells (setting -> value). Any run setting may vary by its field name
+    (``scale``, ``alpha``, ``distance_unit``, ``maze``, ``radius`` = one counting radius ...); a list setting's
+    value is a list."""
+
+    name: str = Field("", max_length=128, pattern=NO_NUL)
+    base: RunIn = Field(default_factory=lambda: RunIn())
+    grid: dict[Annotated[str, Field(max_length=64)], Annotated[list[Any], Field(max_length=200)]] | None = Field(
+        None, max_length=20, description="setting -> its values; every combination is a cell (at most 200)"
+    )
+    cells: list[dict[Annotated[str, Field(max_length=64)], Any]] | None = Field(
+        None, max_length=200, description="the cells, each setting -> value (instead of a grid)"
+    )
+
+
 # --- responses -----------------------------------------------------------------------------------------------
 
 
@@ -219,3 +235,33 @@ class ResultsDocument(BaseModel):
     timing: dict[str, Any]
     scorecard: Annotated[dict[str, Any] | None, Field(description="the transfer scorecard (docs/formats.md)")] = None
     partial: Annotated[bool | None, Field(description="present (true) only in a partial document")] = None
+
+
+class SweepCellOut(BaseModel):
+    """One cell: its settings, ``status`` (pending, running, done), its scorecard summary and run once done."""
+
+    key: str
+    settings: dict[str, Any]
+    status: Literal["pending", "running", "done"]
+    summary: dict[str, Any] | None
+    run_id: str | None
+    finished_at: str | None
+    links: dict[str, str]
+
+
+class SweepOut(BaseModel):
+    """A sweep: its settings (``base`` config, ``grid`` or ``cells``), its job and its cells."""
+
+    id: str
+    name: str
+    params: dict[str, Any]
+    job: JobOut | None
+    created_at: str | None
+    cells_done: int
+    cells_total: int
+    cells: list[SweepCellOut] | None = None
+
+
+class SweepList(BaseModel):
+    total: int
+    items: list[SweepOut]

@@ -3,7 +3,8 @@
 An analysis counts visits and fits L for each radius over exactly the demonstrations recorded in its params;
 a run is the domain's study (:func:`demoshape.core.study.run_study`) over the demonstrations of its analysis (or the
 scripted demonstrator's, as ``demoshape reproduce`` uses without ``--demos-file``), so a run's ``results.json``
-is the same document, number for number, as ``reproduce`` gives for the same demonstrations and seed.
+is the same document, number for number, as ``reproduce`` gives for the same demonstrations and seed. A sweep is
+the domain's :func:`~demoshape.core.sweep.run_sweep`: one such study per cell, skipping the finished ones.
 """
 
 from __future__ import annotations
@@ -11,6 +12,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from typing import Any
 
+from demoshape.core import sweep
 from demoshape.core.analysis import analyze
 from demoshape.core.configs import AgentSettings
 from demoshape.core.demos_format import Demonstration
@@ -59,3 +61,33 @@ def compute_run(
 
     result = run_study(config, demos, progress, executor=executor, runs_per_block=runs_per_block, on_condition=partial)
     return results_document(result)
+
+
+def sweep_plan(params: dict[str, Any]) -> sweep.Sweep:
+    """The sweep a job's params describe (checked when it was submitted, so this does not fail on them)."""
+    base = StudyConfig.from_dict(params["base"])
+    return sweep.expand(base, grid=params.get("grid"), cells=params.get("cells"))
+
+
+def compute_sweep(
+    plan: sweep.Sweep,
+    finished: dict[str, dict[str, Any]],
+    demos: Sequence[Demonstration] | None,
+    tick: Tick,
+    on_cell: Callable[[sweep.Cell, dict[str, Any]], None],
+    executor: Executor = local_executor,
+) -> int:
+    """Runs the unfinished cells one after another (``on_cell`` stores each); returns the cells run now."""
+
+    ran = 0
+
+    def progress(stage: str, done: int, _total: int) -> None:
+        tick(done, stage[:128])
+
+    def stored(cell: sweep.Cell, doc: dict[str, Any]) -> None:
+        nonlocal ran
+        ran += 1
+        on_cell(cell, doc)
+
+    sweep.run_sweep(plan, finished, stored, progress, executor, demos)
+    return ran

@@ -24,9 +24,10 @@ from sqlalchemy.orm import Session, sessionmaker
 
 from demoshape.core import qlearning
 from demoshape.core.study import Executor, StudyConfig, local_executor
+from demoshape.core.sweep import cell_label, summary
 from demoshape.server.jobs import work
 from demoshape.server.jobs.config import WorkerConfig
-from demoshape.storage import data, jobs
+from demoshape.storage import data, jobs, sweeps
 from demoshape.storage.db import make_engine, make_sessionmaker, upgrade
 from demoshape.storage.models import JobKind, JobStatus
 
@@ -153,6 +154,8 @@ class JobRunner:
             self._analysis(job_id, params, tick)
         elif kind == JobKind.RUN:
             self._run(job_id, params, tick)
+        elif kind == JobKind.SWEEP:
+            self._sweep(job_id, params, tick)
         else:
             raise ValueError(f"unknown job kind {kind!r}")
 
@@ -201,6 +204,44 @@ class JobRunner:
                 "agent_steps": result["timing"]["agent_steps"],
             }
             jobs.finish(db, job_id, self.name, JobStatus.SUCCEEDED, result=summary)
+
+    def _sweep(self, job_id: str, params: dict[str, Any], tick: work.Tick) -> None:
+        plan = work.sweep_plan(params)
+        ids = params.get("episode_ids")
+        with self.maker.begin() as db:
+            row = sweeps.sweep_of_job(db, job_id)
+            if row is None:
+                raise ValueError(f"job {job_id} has no sweep")
+            sweep_id, name = row.id, row.name
+            finished = sweeps.finished_results(db, sweep_id)  # an earlier attempt's cells: kept
+            demos = data.demonstrations_by_ids(db, ids) if ids is not None else None
+
+        def on_cell(cell: Any, doc: dict[str, Any]) -> None:
+            with self.maker.begin() as db:
+                sweep_row = sweeps.get_sweep(db, sweep_id)
+                assert sweep_row is not None
+                sweeps.finish_cell(
+                    db,
+                    sweep_row,
+                    cell.key,
+                    run_name=f"{name}: {cell_label(cell)}"[:128],
+                    run_params={
+                        "config": doc["config"],
+                        "sweep_id": sweep_id,
+                        "cell": cell.key,
+                        "analysis_id": params.get("analysis_id"),
+                        "episode_ids": ids,
+                    },
+                    analysis_id=params.get("analysis_id"),
+                    result=doc,
+                    summary=summary(doc),
+                )
+
+        ran = work.compute_sweep(plan, finished, demos, tick, on_cell, self.executor())
+        with self.maker.begin() as db:
+            done, total = sweeps.cell_counts(db, sweep_id)
+            result = {"sweep_id": sweep_id, "cells": total, "cells_done": done, "cells_run": ran}
+            jobs.finish(db, job_id, self.name, JobStatus.SUCCEEDED, result=result)
 
     def executor(self) -> Executor:
         if self._executor is None:
