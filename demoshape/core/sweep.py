@@ -73,7 +73,12 @@ def _coerce(name: str, spec: Spec, value: Any, item: bool = False) -> Any:
     )
     if not ok:
         raise SweepError(f"{name}: expected {getattr(kind, '__name__', kind)}, got {value!r}")
-    return float(value) if kind is float else value
+    if kind is float:
+        try:
+            return float(value)
+        except OverflowError:
+            raise SweepError(f"{name}: {value!r} is too large") from None
+    return value
 
 
 def check_value(name: str, value: Any, server: bool = False) -> Any:

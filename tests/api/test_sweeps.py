@@ -72,6 +72,8 @@ def test_an_explicit_list_of_cells(client: TestClient) -> None:
         ({}, "grid"),
         ({"grid": {"alpha": []}}, "alpha"),
         ({"grid": {"alfa": [0.1]}}, "alfa"),
+        ({"grid": {"source_rl_ticks": [10**12]}}, "source_rl_ticks"),  # a setting, but not of a run request
+        ({"grid": {"scale": [10**400]}}, "scale"),
         ({"grid": {"alpha": [0]}}, "alpha"),
         ({"grid": {"runs": [5000]}}, "runs"),  # the server's limit (the CLI allows it)
         ({"grid": {"alpha": ["fast"]}}, "alpha"),

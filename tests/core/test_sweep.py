@@ -74,6 +74,7 @@ def test_key_is_the_config_not_the_order() -> None:
         ({"epsilon": [1.5]}, "epsilon"),
         ({"runs": [0]}, "runs"),
         ({"runs": [2.5]}, "runs"),  # not an integer
+        ({"scale": [10**400]}, "scale"),  # no float holds it
         ({"demos": [[]]}, "demos"),  # at least one item
         ({"l_model": ["svm"]}, "l_model"),
         ({"conditions": [["none", "magic"]]}, "conditions"),

@@ -38,11 +38,11 @@ def _ndjson(_ctx: Any, value: Any) -> bytes:
     return value.encode() if isinstance(value, str) else (json.dumps(value) + "\n").encode()
 
 
-STATEFUL = {"/api/demonstrations/import", "/api/analyses", "/api/runs"}
+STATEFUL = {"/api/demonstrations/import", "/api/analyses", "/api/runs", "/api/sweeps"}
 """Operations whose acceptance the schema cannot express: any string is a schema-valid import body or maze
 layout, but only valid demonstrations or layouts are accepted; an analysis needs stored demonstrations to match
-its filter, a run an analysis with enough of them. A rejected "valid" request there is no failure (a 5xx or an
-undocumented response still is)."""
+its filter, a run an analysis with enough of them, a sweep setting names the schema leaves open. A rejected
+"valid" request there is no failure (a 5xx or an undocumented response still is)."""
 
 
 def _as_received(text: str) -> list[Any]:

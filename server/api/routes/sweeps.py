@@ -19,7 +19,7 @@ from demoshape.core.configs import plan
 from demoshape.server.api.deps import DbDep, Researcher, get_or_404
 from demoshape.server.api.job_documents import job_document, sweep_document
 from demoshape.server.api.job_requests import IdempotencyKey, existing, request_hash, submission_responses
-from demoshape.server.api.job_schemas import JobOut, SweepIn, SweepList, SweepOut
+from demoshape.server.api.job_schemas import JobOut, RunIn, SweepIn, SweepList, SweepOut
 from demoshape.server.api.run_config import MAX_WORK, run_config
 from demoshape.server.api.types import MAX_INT, Id
 from demoshape.server.errors import ApiError, responses
@@ -31,7 +31,16 @@ MAX_SWEEP_WORK = 200_000_000
 """Most run-episodes one sweep may ask for, over all its cells."""
 
 
+VARIABLE = frozenset(RunIn.model_fields) - {"name", "analysis_id"} | set(sweep.ALIASES)
+"""What a sweep on the server may vary: the settings of a run request (not, say, the source task's ticks)."""
+
+
 def _plan(body: SweepIn, db: DbDep) -> tuple[sweep.Sweep, list[str] | None]:
+    names = list(body.grid or {}) + [n for row in body.cells or [] for n in row]
+    for name in names:
+        if name not in VARIABLE:
+            why = "unknown setting" if name not in sweep.factors() else "not a setting of a run request"
+            raise ApiError(422, "invalid_sweep", f"{name[:64]}: {why}; a sweep may vary {', '.join(sorted(VARIABLE))}")
     base, ids = run_config(body.base, db)
     for name, values in (body.grid or {}).items():  # the server loads shipped mazes only, never a path
         if name == "maze" and any(v not in maze_mod.SHIPPED for v in values):
