@@ -8,6 +8,7 @@ const PAGES = [
   ["analyses.html", "Analyses"],
   ["runs.html", "Runs"],
   ["compare.html", "Compare"],
+  ["sweep.html", "Sweeps"],
 ];
 
 export const token = () => sessionStorage.getItem(TOKEN_KEY) || "";
