@@ -39,6 +39,11 @@ def add_commands(sub: argparse._SubParsersAction[Any]) -> None:
         metavar="NAME=V1,V2",
         help="a setting and its values (repeat for more factors; every combination is a cell; list items joined by +)",
     )
+    p.add_argument(
+        "--cells-file",
+        metavar="JSON",
+        help='instead of --grid: a JSON list of cells, each {"setting": value, ...} (a list setting\'s value a list)',
+    )
     for cls, names in BASE_SETTINGS:
         setting_flags.add_all(p, cls, names)
     p.add_argument("--demos-file", help="demonstrations (JSON Lines) for every cell; default: the demonstrator")
@@ -95,7 +100,12 @@ def _sweep(args: argparse.Namespace) -> int:
             agent=AgentSettings(**setting_flags.values(args, AgentSettings)),
             demo_seed=args.seed,
         )
-        plan = sweep.expand(base, grid=parse_grid(args.grid))
+        if args.cells_file and args.grid:
+            raise sweep.SweepError("grid: give --grid or --cells-file, not both")
+        if args.cells_file:
+            plan = sweep.expand(base, cells=_read_cells(Path(args.cells_file)))
+        else:
+            plan = sweep.expand(base, grid=parse_grid(args.grid))
         demos = demos_format.read(args.demos_file) if args.demos_file else None
     except (OSError, ValueError) as exc:
         return _fail(str(exc))
@@ -144,6 +154,18 @@ def _sweep(args: argparse.Namespace) -> int:
     return 0
 
 
+def _read_cells(path: Path) -> list[dict[str, Any]]:
+    from demoshape.core.sweep import SweepError
+
+    try:
+        cells = json.loads(path.read_text())
+    except ValueError as exc:
+        raise SweepError(f"cells: {path} is not JSON ({exc})") from None
+    if not isinstance(cells, list) or not all(isinstance(c, dict) for c in cells):
+        raise SweepError(f"cells: {path} must hold a JSON list of objects (setting -> value)")
+    return cells
+
+
 def _write(path: Path, text: str) -> None:
     """Whole or not at all: a crash mid-write leaves the old file (or none), never half of one."""
     part = path.with_name(path.name + ".part")
@@ -179,7 +201,11 @@ def table(doc: dict[str, Any]) -> str:
     for cell in doc["cells"]:
         if cell["summary"] is None:
             continue
-        settings = [setting_flags.shown(tuple(v) if isinstance(v, list) else v) for v in cell["settings"].values()]
+        given = cell["settings"]
+        settings = [
+            setting_flags.shown(tuple(given[n]) if isinstance(given[n], list) else given[n]) if n in given else "-"
+            for n in names
+        ]
         for c in cell["summary"]["conditions"]:
             p, iqm, share = c.get("probability_of_improvement"), c["iqm"], c.get("oracle_share_auc")
             ratio = c.get("transfer_ratio")

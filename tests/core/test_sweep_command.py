@@ -89,3 +89,20 @@ def test_parse_grid_types_values_as_their_setting() -> None:
     }
     with pytest.raises(SweepError, match=r"^alpha: given twice"):
         parse_grid(["alpha=0.1", "alpha=0.2"])
+
+
+def test_an_explicit_list_of_cells_from_a_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    cells = tmp_path / "cells.json"
+    cells.write_text(json.dumps([{"alpha": 0.2}, {"radius": 5, "demos": [3]}]))
+    out = tmp_path / "s"
+    assert cli.main(["sweep", *BASE, "--cells-file", str(cells), "--out", str(out)]) == 0
+    doc = json.loads((out / "sweep.json").read_text())
+    assert [c["settings"] for c in doc["cells"]] == [{"alpha": 0.2}, {"radius": 5.0, "demos": [3]}]
+    assert doc["done"] == 2
+    cells.write_text("{")
+    capsys.readouterr()
+    assert cli.main(["sweep", *BASE, "--cells-file", str(cells), "--out", str(out)]) == 2
+    assert capsys.readouterr().err.startswith("demoshape: cells:")
+    both = ["sweep", *BASE, "--cells-file", str(cells), "--grid", "seed=1", "--out", str(out)]
+    assert cli.main(both) == 2
+    assert capsys.readouterr().err.startswith("demoshape: grid:")

@@ -25,7 +25,7 @@ const METRICS = [
 const missing = (x) => x === null || x === undefined;
 const two = (x) => (missing(x) ? "-" : Number(x).toFixed(2));
 const signedPct = (x) => (missing(x) ? "-" : `${x > 0 ? "+" : ""}${(100 * x).toFixed(1)}%`);
-const shown = (v) => (Array.isArray(v) ? v.join("+") : String(v));
+const shown = (v) => (missing(v) ? "-" : Array.isArray(v) ? v.join("+") : String(v));
 
 function factors() {
   return Object.keys(doc.params.grid || Object.assign({}, ...(doc.params.cells || [])));
