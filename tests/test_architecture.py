@@ -44,7 +44,7 @@ LAYERS = {
     ),
     "tools": _layer(
         "demoshape.tools",
-        "core storage protocol server",
+        "core storage protocol jobs server",
         "numpy httpx websockets orjson tqdm numba sqlalchemy distributed uvloop",
     ),
     "cli": _layer("demoshape.cli", "core storage presentation protocol jobs server tools", None),

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import sys
 from typing import Any
 
 from demoshape.cli.server_commands import add_database_options, settings_from
@@ -43,7 +44,8 @@ def add_commands(sub: argparse._SubParsersAction[Any]) -> None:
     p.set_defaults(run=_verify)
 
     b = sub.add_parser("bench", help="throughput of the learning kernel and visit counting, or of the server")
-    b.add_argument("what", nargs="?", choices=("core", "server"), default="core")
+    b.add_argument("what", nargs="?", choices=("core", "server", "sweep"), default="core")
+    b.add_argument("--cells", type=int, default=6, help="bench sweep: cells (fig3 studies) to run each way")
     b.add_argument("--json", action="store_true", help="print one JSON document")
     b.add_argument("--server", help="bench server: URL of a running server (default: start one)")
     b.add_argument("--bots", type=int, default=500, help="bench server: concurrent bot games")
@@ -83,6 +85,8 @@ def _verify(args: argparse.Namespace) -> int:
 
 
 def _bench(args: argparse.Namespace) -> int:
+    if args.what == "sweep":
+        return _bench_sweep(args)
     if args.what == "server":
         from demoshape.tools.server_bench import run_server_bench
 
@@ -120,4 +124,26 @@ def _bench(args: argparse.Namespace) -> int:
             f"visit counting, radius {v['radius']:g}   : {v['visits_per_s'] / 1e6:8.1f} M visits/s "
             f"({v['vs_brute']:.0f}x the brute force)"
         )
+    return 0
+
+
+def _bench_sweep(args: argparse.Namespace) -> int:
+    from demoshape.tools.sweep_bench import SCALES, run_sweep_bench
+
+    if not 1 <= args.cells <= len(SCALES):
+        print(f"demoshape: --cells: 1 to {len(SCALES)}, got {args.cells}", file=sys.stderr)
+        return 2
+    f = run_sweep_bench(args.cells)
+    if args.json:
+        print(json.dumps(f, indent=2))
+        return 0
+    print(f"sweep of {f['cells']} cells, each {f['cell']}; {f['cores']} cores")
+    print(
+        f"locally                  : {f['local_s']:6.1f} s ({f['local_cells_per_min']:.1f} cells/min; "
+        f"100 cells ~ {f['local_100_cells_s']:.0f} s)"
+    )
+    print(
+        f"Dask, {f['dask_workers']} loopback workers : {f['dask_s']:6.1f} s ({f['dask_cells_per_min']:.1f} cells/min; "
+        f"{f['dask_vs_local']:.2f}x the local time; same numbers)"
+    )
     return 0

@@ -106,3 +106,11 @@ def test_an_explicit_list_of_cells_from_a_file(tmp_path: Path, capsys: pytest.Ca
     both = ["sweep", *BASE, "--cells-file", str(cells), "--grid", "seed=1", "--out", str(out)]
     assert cli.main(both) == 2
     assert capsys.readouterr().err.startswith("demoshape: grid:")
+
+
+@pytest.mark.parametrize("cells", ["0", "9"])
+def test_the_sweep_bench_refuses_a_cell_count_it_has_no_values_for(
+    cells: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert cli.main(["bench", "sweep", "--cells", cells]) == 2
+    assert f"--cells: 1 to 8, got {cells}" in capsys.readouterr().err
