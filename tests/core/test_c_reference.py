@@ -12,8 +12,8 @@ from demoshape.tools import c_reference
 @pytest.fixture(scope="module", autouse=True)
 def _compiler() -> None:
     why = c_reference.available()
-    if why is not None:
-        pytest.skip(why)
+    if why is not None:  # scripts/test installs gcc where no cc exists: a missing compiler is a failure, not a skip
+        pytest.fail(f"no C compiler for the reference loop: {why}")
 
 
 @pytest.mark.parametrize(("shaped", "epsilon", "cut"), [(False, 0.0, 20_000), (True, 0.1, 20_000), (False, 0.5, 40)])
