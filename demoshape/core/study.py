@@ -280,15 +280,24 @@ def condition_document(
     return doc
 
 
-def scorecard_document(result: StudyResult, settings: scorecard.ScorecardSettings | None = None) -> dict[str, Any]:
+PARTIAL_RESAMPLES = 1000
+"""Bootstrap resamples of the scorecard in a partial document (a live view, rebuilt after every condition); the
+final document has the full :data:`~demoshape.core.intervals.RESAMPLES`."""
+
+
+def scorecard_document(result: StudyResult, resamples: int | None = None) -> dict[str, Any]:
     """The transfer scorecard of the study's conditions against its baseline (and ``none``), from the runs' returns."""
-    if settings is None:
-        settings = scorecard.ScorecardSettings(baselines=(result.config.scorecard_baseline, scorecard.ALSO_SHOWN))
+    settings = scorecard.ScorecardSettings(baselines=(result.config.scorecard_baseline, scorecard.ALSO_SHOWN))
+    if resamples is not None:
+        settings = replace(settings, resamples=resamples)
     return scorecard.scorecard({c.condition.name: c.returns for c in result.conditions}, settings)
 
 
-def results_document(result: StudyResult) -> dict[str, Any]:
-    """``results.json``: everything needed to rerun, and everything measured."""
+def results_document(result: StudyResult, partial: bool = False) -> dict[str, Any]:
+    """``results.json``: everything needed to rerun, and everything measured.
+
+    ``partial``: a live view of a study still running (marked so, its scorecard's intervals from fewer resamples).
+    """
     baseline = next((c for c in result.conditions if c.condition.kind == "none"), None)
     steps = int(sum(int(c.steps.sum()) for c in result.conditions))
     learn_s = sum(c.wall_s for c in result.conditions)
@@ -343,8 +352,9 @@ def results_document(result: StudyResult) -> dict[str, Any]:
             "agent_steps": steps,
             "agent_steps_per_s": steps / learn_s if learn_s > 0 else 0.0,
         },
-        "scorecard": scorecard_document(result),
+        "scorecard": scorecard_document(result, PARTIAL_RESAMPLES if partial else None),
         **({"draws": beacon_draws.draws_document(result.draws)} if result.draws else {}),
+        **({"partial": True} if partial else {}),
     }
 
 

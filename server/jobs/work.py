@@ -55,9 +55,7 @@ def compute_run(
         tick(done, stage)
 
     def partial(result: StudyResult) -> None:
-        doc = results_document(result)
-        doc["partial"] = True
-        on_partial(doc)
+        on_partial(results_document(result, partial=True))
 
     result = run_study(config, demos, progress, executor=executor, runs_per_block=runs_per_block, on_condition=partial)
     return results_document(result)
