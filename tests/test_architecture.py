@@ -34,12 +34,15 @@ def _layer(prefix: str, layers: str, third: str | None) -> Layer:
 LAYERS = {
     "core": _layer("demoshape.core", "", "numpy scipy numba"),
     "storage": _layer("demoshape.storage", "core", "numpy sqlalchemy alembic"),
+    # datasets: demoshape's episodes in other tools' formats; pyarrow for Parquet (an extra: the server imports the
+    # writer only when asked for a Parquet export).
+    "datasets": _layer("demoshape.datasets", "core storage", "numpy pyarrow"),
     "presentation": _layer("demoshape.presentation", "core", "numpy plotly"),
     "protocol": _layer("demoshape.protocol", "", "orjson"),
     "jobs": _layer("demoshape.server.jobs", "core storage", "numpy sqlalchemy distributed"),
     "server": _layer(
         "demoshape.server",
-        "core storage presentation protocol jobs",
+        "core storage presentation protocol jobs datasets",
         "numpy fastapi starlette pydantic pydantic_settings sqlalchemy orjson plotly",
     ),
     "tools": _layer(
@@ -47,7 +50,7 @@ LAYERS = {
         "core storage protocol jobs server",
         "numpy httpx websockets orjson tqdm numba sqlalchemy distributed uvloop",
     ),
-    "cli": _layer("demoshape.cli", "core storage presentation protocol jobs server tools", None),
+    "cli": _layer("demoshape.cli", "core storage presentation protocol jobs server tools datasets", None),
     "package": _layer("demoshape", "", ""),
 }
 """The allow-list matrix: the app (``server``) never imports ``tools`` or ``cli``; the domain imports no layer."""

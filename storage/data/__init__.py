@@ -5,6 +5,7 @@ stored arrays and episode ids), ``games`` (sessions and the live server's writes
 episodes as demonstrations) and ``summaries`` (counts for the stats route and the dashboards).
 """
 
+from demoshape.storage.data.batches import StoredEpisode, iter_episode_batches
 from demoshape.storage.data.codec import INT_FIELDS, arrays_of, episode_id, pack, split_episode_id, unpack
 from demoshape.storage.data.demonstrations import (
     DemoFilter,
@@ -39,6 +40,7 @@ __all__ = [
     "DemoFilter",
     "FinishedEpisode",
     "NewGame",
+    "StoredEpisode",
     "arrays_of",
     "count_demonstrations",
     "create_session",
@@ -54,6 +56,7 @@ __all__ = [
     "get_game",
     "import_demonstrations",
     "iter_demonstrations",
+    "iter_episode_batches",
     "iter_games",
     "list_demonstrations",
     "mark_failed",
