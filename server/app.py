@@ -14,6 +14,7 @@ from pathlib import Path
 from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
 from fastapi.responses import JSONResponse
+from fastapi.routing import APIRoute
 from fastapi.staticfiles import StaticFiles
 from starlette.routing import Match, Mount
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
@@ -102,6 +103,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         version="0.1.0",
         lifespan=lifespan,
         description="Records Flappy Bird demonstrations over WebSockets (docs/protocol.md) and serves them over REST.",
+        generate_unique_id_function=operation_id,
     )
     app.state.settings = settings
     errors.install(app)
@@ -122,6 +124,12 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         )
     app.router.routes.append(_WebMount("/", StaticFiles(directory=WEB_DIR, html=True), name="web"))
     return app
+
+
+def operation_id(route: APIRoute) -> str:
+    """``{tag}-{function}``, e.g. ``jobs-submit_run``: stable names for generated clients (the default spells out
+    the path and method, so moving a route would rename its client function). Every router of the API has a tag."""
+    return f"{route.tags[0]}-{route.name}" if route.tags else route.name
 
 
 class _WebMount(Mount):

@@ -155,7 +155,12 @@ class _Stats:
         self.n += len(next(iter(columns.values())))
         for name, values in columns.items():
             v = values.astype(np.float64)
-            lo, hi, s, ss = float(v.min()), float(v.max()), float(v.sum()), float(np.dot(v, v))
+            lo, hi, s, ss = (
+                float(v.min()),
+                float(v.max()),
+                float(v.sum()),
+                float(np.square(v).sum()),
+            )  # not np.dot: BLAS threads spin on a busy machine
             a = self.acc.setdefault(name, [math.inf, -math.inf, 0.0, 0.0])
             a[0], a[1], a[2], a[3] = min(a[0], lo), max(a[1], hi), a[2] + s, a[3] + ss
 

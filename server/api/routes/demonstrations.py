@@ -117,7 +117,10 @@ def list_demonstrations(
 @router.get(
     "/demonstrations/export.jsonl",
     response_class=StreamingResponse,
-    responses={200: {"content": {"application/x-ndjson": {}}, "description": "JSON Lines"}, **responses(422)},
+    responses={
+        200: {"content": {"application/x-ndjson": {"schema": {"type": "string"}}}, "description": "JSON Lines"},
+        **responses(422),
+    },
 )
 def export_jsonl(request: Request, f: FilterDep) -> StreamingResponse:
     """The matching episodes in the demonstrations JSON Lines format (``docs/formats.md``)."""
@@ -144,7 +147,13 @@ def export_jsonl(request: Request, f: FilterDep) -> StreamingResponse:
 @router.get(
     "/demonstrations/export.npz",
     response_class=Response,
-    responses={200: {"content": {"application/octet-stream": {}}, "description": "NumPy .npz"}, **responses(422)},
+    responses={
+        200: {
+            "content": {"application/octet-stream": {"schema": {"type": "string", "format": "binary"}}},
+            "description": "NumPy .npz",
+        },
+        **responses(422),
+    },
 )
 def export_npz(db: DbDep, f: FilterDep) -> Response:
     """The matching episodes as one NumPy ``.npz``: concatenated per-tick arrays and per-episode columns."""
@@ -182,7 +191,7 @@ def export_npz(db: DbDep, f: FilterDep) -> Response:
     openapi_extra={
         "requestBody": {
             "required": True,
-            "content": {"application/x-ndjson": {"schema": {"type": "string"}}},
+            "content": {"application/x-ndjson": {"schema": {"type": "string", "format": "binary"}}},
             "description": "demonstrations JSON Lines (docs/formats.md)",
         }
     },

@@ -33,7 +33,10 @@ BATCH = 500
     response_class=FileResponse,
     dependencies=[Researcher],
     responses={
-        200: {"content": {"application/zip": {}}, "description": "the Parquet dataset's folder, zipped"},
+        200: {
+            "content": {"application/zip": {"schema": {"type": "string", "format": "binary"}}},
+            "description": "the Parquet dataset's folder, zipped",
+        },
         **responses(401, 403, 422, 501),
     },
 )

@@ -1,0 +1,249 @@
+from http import HTTPStatus
+from typing import Any
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.dashboard_compare_what import DashboardCompareWhat
+from ...models.error_out import ErrorOut
+from ...models.figure_out import FigureOut
+from ...types import UNSET, Response, Unset
+
+
+def _get_kwargs(
+    *,
+    run: list[str],
+    condition: list[str] | None | Unset = UNSET,
+    log: bool | Unset = True,
+    what: DashboardCompareWhat | Unset = DashboardCompareWhat.RETURN,
+) -> dict[str, Any]:
+
+    params: dict[str, Any] = {}
+
+    json_run = run
+
+    params["run"] = json_run
+
+    json_condition: list[str] | None | Unset
+    if isinstance(condition, Unset):
+        json_condition = UNSET
+    elif isinstance(condition, list):
+        json_condition = condition
+
+    else:
+        json_condition = condition
+    params["condition"] = json_condition
+
+    params["log"] = log
+
+    json_what: str | Unset = UNSET
+    if not isinstance(what, Unset):
+        json_what = what.value
+
+    params["what"] = json_what
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
+    _kwargs: dict[str, Any] = {
+        "method": "get",
+        "url": "/api/figures/compare",
+        "params": params,
+    }
+
+    return _kwargs
+
+
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorOut | FigureOut | None:
+    if response.status_code == 200:
+        response_200 = FigureOut.from_dict(response.json())
+
+        return response_200
+
+    if response.status_code == 401:
+        response_401 = ErrorOut.from_dict(response.json())
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = ErrorOut.from_dict(response.json())
+
+        return response_403
+
+    if response.status_code == 404:
+        response_404 = ErrorOut.from_dict(response.json())
+
+        return response_404
+
+    if response.status_code == 422:
+        response_422 = ErrorOut.from_dict(response.json())
+
+        return response_422
+
+    if response.status_code == 500:
+        response_500 = ErrorOut.from_dict(response.json())
+
+        return response_500
+
+    if response.status_code == 503:
+        response_503 = ErrorOut.from_dict(response.json())
+
+        return response_503
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[ErrorOut | FigureOut]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    *,
+    client: AuthenticatedClient,
+    run: list[str],
+    condition: list[str] | None | Unset = UNSET,
+    log: bool | Unset = True,
+    what: DashboardCompareWhat | Unset = DashboardCompareWhat.RETURN,
+) -> Response[ErrorOut | FigureOut]:
+    """Two or more runs' learning curves overlaid
+
+    Args:
+        run (list[str]):
+        condition (list[str] | None | Unset):
+        log (bool | Unset):  Default: True.
+        what (DashboardCompareWhat | Unset):  Default: DashboardCompareWhat.RETURN.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[ErrorOut | FigureOut]
+    """
+
+    kwargs = _get_kwargs(
+        run=run,
+        condition=condition,
+        log=log,
+        what=what,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    *,
+    client: AuthenticatedClient,
+    run: list[str],
+    condition: list[str] | None | Unset = UNSET,
+    log: bool | Unset = True,
+    what: DashboardCompareWhat | Unset = DashboardCompareWhat.RETURN,
+) -> ErrorOut | FigureOut | None:
+    """Two or more runs' learning curves overlaid
+
+    Args:
+        run (list[str]):
+        condition (list[str] | None | Unset):
+        log (bool | Unset):  Default: True.
+        what (DashboardCompareWhat | Unset):  Default: DashboardCompareWhat.RETURN.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        ErrorOut | FigureOut
+    """
+
+    return sync_detailed(
+        client=client,
+        run=run,
+        condition=condition,
+        log=log,
+        what=what,
+    ).parsed
+
+
+async def asyncio_detailed(
+    *,
+    client: AuthenticatedClient,
+    run: list[str],
+    condition: list[str] | None | Unset = UNSET,
+    log: bool | Unset = True,
+    what: DashboardCompareWhat | Unset = DashboardCompareWhat.RETURN,
+) -> Response[ErrorOut | FigureOut]:
+    """Two or more runs' learning curves overlaid
+
+    Args:
+        run (list[str]):
+        condition (list[str] | None | Unset):
+        log (bool | Unset):  Default: True.
+        what (DashboardCompareWhat | Unset):  Default: DashboardCompareWhat.RETURN.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[ErrorOut | FigureOut]
+    """
+
+    kwargs = _get_kwargs(
+        run=run,
+        condition=condition,
+        log=log,
+        what=what,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    *,
+    client: AuthenticatedClient,
+    run: list[str],
+    condition: list[str] | None | Unset = UNSET,
+    log: bool | Unset = True,
+    what: DashboardCompareWhat | Unset = DashboardCompareWhat.RETURN,
+) -> ErrorOut | FigureOut | None:
+    """Two or more runs' learning curves overlaid
+
+    Args:
+        run (list[str]):
+        condition (list[str] | None | Unset):
+        log (bool | Unset):  Default: True.
+        what (DashboardCompareWhat | Unset):  Default: DashboardCompareWhat.RETURN.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        ErrorOut | FigureOut
+    """
+
+    return (
+        await asyncio_detailed(
+            client=client,
+            run=run,
+            condition=condition,
+            log=log,
+            what=what,
+        )
+    ).parsed

@@ -1,0 +1,262 @@
+from http import HTTPStatus
+from typing import Any
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.dashboard_counts_source_type_0 import DashboardCountsSourceType0
+from ...models.error_out import ErrorOut
+from ...models.figure_out import FigureOut
+from ...types import UNSET, Response, Unset
+
+
+def _get_kwargs(
+    *,
+    player: None | str | Unset = UNSET,
+    source: DashboardCountsSourceType0 | None | Unset = UNSET,
+    radius: float | Unset = 2.0,
+    cap: int | Unset = 200,
+    beacon_seed: int | Unset = 0,
+) -> dict[str, Any]:
+
+    params: dict[str, Any] = {}
+
+    json_player: None | str | Unset
+    if isinstance(player, Unset):
+        json_player = UNSET
+    else:
+        json_player = player
+    params["player"] = json_player
+
+    json_source: None | str | Unset
+    if isinstance(source, Unset):
+        json_source = UNSET
+    elif isinstance(source, DashboardCountsSourceType0):
+        json_source = source.value
+    else:
+        json_source = source
+    params["source"] = json_source
+
+    params["radius"] = radius
+
+    params["cap"] = cap
+
+    params["beacon_seed"] = beacon_seed
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
+    _kwargs: dict[str, Any] = {
+        "method": "get",
+        "url": "/api/figures/demonstrations/counts",
+        "params": params,
+    }
+
+    return _kwargs
+
+
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorOut | FigureOut | None:
+    if response.status_code == 200:
+        response_200 = FigureOut.from_dict(response.json())
+
+        return response_200
+
+    if response.status_code == 401:
+        response_401 = ErrorOut.from_dict(response.json())
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = ErrorOut.from_dict(response.json())
+
+        return response_403
+
+    if response.status_code == 404:
+        response_404 = ErrorOut.from_dict(response.json())
+
+        return response_404
+
+    if response.status_code == 422:
+        response_422 = ErrorOut.from_dict(response.json())
+
+        return response_422
+
+    if response.status_code == 500:
+        response_500 = ErrorOut.from_dict(response.json())
+
+        return response_500
+
+    if response.status_code == 503:
+        response_503 = ErrorOut.from_dict(response.json())
+
+        return response_503
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[ErrorOut | FigureOut]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    *,
+    client: AuthenticatedClient,
+    player: None | str | Unset = UNSET,
+    source: DashboardCountsSourceType0 | None | Unset = UNSET,
+    radius: float | Unset = 2.0,
+    cap: int | Unset = 200,
+    beacon_seed: int | Unset = 0,
+) -> Response[ErrorOut | FigureOut]:
+    """Fig. 5 computed now over the matching successful episodes
+
+    Args:
+        player (None | str | Unset):
+        source (DashboardCountsSourceType0 | None | Unset):
+        radius (float | Unset):  Default: 2.0.
+        cap (int | Unset):  Default: 200.
+        beacon_seed (int | Unset):  Default: 0.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[ErrorOut | FigureOut]
+    """
+
+    kwargs = _get_kwargs(
+        player=player,
+        source=source,
+        radius=radius,
+        cap=cap,
+        beacon_seed=beacon_seed,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    *,
+    client: AuthenticatedClient,
+    player: None | str | Unset = UNSET,
+    source: DashboardCountsSourceType0 | None | Unset = UNSET,
+    radius: float | Unset = 2.0,
+    cap: int | Unset = 200,
+    beacon_seed: int | Unset = 0,
+) -> ErrorOut | FigureOut | None:
+    """Fig. 5 computed now over the matching successful episodes
+
+    Args:
+        player (None | str | Unset):
+        source (DashboardCountsSourceType0 | None | Unset):
+        radius (float | Unset):  Default: 2.0.
+        cap (int | Unset):  Default: 200.
+        beacon_seed (int | Unset):  Default: 0.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        ErrorOut | FigureOut
+    """
+
+    return sync_detailed(
+        client=client,
+        player=player,
+        source=source,
+        radius=radius,
+        cap=cap,
+        beacon_seed=beacon_seed,
+    ).parsed
+
+
+async def asyncio_detailed(
+    *,
+    client: AuthenticatedClient,
+    player: None | str | Unset = UNSET,
+    source: DashboardCountsSourceType0 | None | Unset = UNSET,
+    radius: float | Unset = 2.0,
+    cap: int | Unset = 200,
+    beacon_seed: int | Unset = 0,
+) -> Response[ErrorOut | FigureOut]:
+    """Fig. 5 computed now over the matching successful episodes
+
+    Args:
+        player (None | str | Unset):
+        source (DashboardCountsSourceType0 | None | Unset):
+        radius (float | Unset):  Default: 2.0.
+        cap (int | Unset):  Default: 200.
+        beacon_seed (int | Unset):  Default: 0.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[ErrorOut | FigureOut]
+    """
+
+    kwargs = _get_kwargs(
+        player=player,
+        source=source,
+        radius=radius,
+        cap=cap,
+        beacon_seed=beacon_seed,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    *,
+    client: AuthenticatedClient,
+    player: None | str | Unset = UNSET,
+    source: DashboardCountsSourceType0 | None | Unset = UNSET,
+    radius: float | Unset = 2.0,
+    cap: int | Unset = 200,
+    beacon_seed: int | Unset = 0,
+) -> ErrorOut | FigureOut | None:
+    """Fig. 5 computed now over the matching successful episodes
+
+    Args:
+        player (None | str | Unset):
+        source (DashboardCountsSourceType0 | None | Unset):
+        radius (float | Unset):  Default: 2.0.
+        cap (int | Unset):  Default: 200.
+        beacon_seed (int | Unset):  Default: 0.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        ErrorOut | FigureOut
+    """
+
+    return (
+        await asyncio_detailed(
+            client=client,
+            player=player,
+            source=source,
+            radius=radius,
+            cap=cap,
+            beacon_seed=beacon_seed,
+        )
+    ).parsed

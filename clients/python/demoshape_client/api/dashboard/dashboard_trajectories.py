@@ -1,0 +1,254 @@
+from http import HTTPStatus
+from typing import Any
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.dashboard_trajectories_source_type_0 import (
+    DashboardTrajectoriesSourceType0,
+)
+from ...models.error_out import ErrorOut
+from ...models.figure_out import FigureOut
+from ...types import UNSET, Response, Unset
+
+
+def _get_kwargs(
+    *,
+    player: None | str | Unset = UNSET,
+    source: DashboardTrajectoriesSourceType0 | None | Unset = UNSET,
+    success: bool | None | Unset = UNSET,
+    limit: int | Unset = 30,
+) -> dict[str, Any]:
+
+    params: dict[str, Any] = {}
+
+    json_player: None | str | Unset
+    if isinstance(player, Unset):
+        json_player = UNSET
+    else:
+        json_player = player
+    params["player"] = json_player
+
+    json_source: None | str | Unset
+    if isinstance(source, Unset):
+        json_source = UNSET
+    elif isinstance(source, DashboardTrajectoriesSourceType0):
+        json_source = source.value
+    else:
+        json_source = source
+    params["source"] = json_source
+
+    json_success: bool | None | Unset
+    if isinstance(success, Unset):
+        json_success = UNSET
+    else:
+        json_success = success
+    params["success"] = json_success
+
+    params["limit"] = limit
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
+    _kwargs: dict[str, Any] = {
+        "method": "get",
+        "url": "/api/figures/demonstrations/trajectories",
+        "params": params,
+    }
+
+    return _kwargs
+
+
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorOut | FigureOut | None:
+    if response.status_code == 200:
+        response_200 = FigureOut.from_dict(response.json())
+
+        return response_200
+
+    if response.status_code == 401:
+        response_401 = ErrorOut.from_dict(response.json())
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = ErrorOut.from_dict(response.json())
+
+        return response_403
+
+    if response.status_code == 404:
+        response_404 = ErrorOut.from_dict(response.json())
+
+        return response_404
+
+    if response.status_code == 422:
+        response_422 = ErrorOut.from_dict(response.json())
+
+        return response_422
+
+    if response.status_code == 500:
+        response_500 = ErrorOut.from_dict(response.json())
+
+        return response_500
+
+    if response.status_code == 503:
+        response_503 = ErrorOut.from_dict(response.json())
+
+        return response_503
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[ErrorOut | FigureOut]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    *,
+    client: AuthenticatedClient,
+    player: None | str | Unset = UNSET,
+    source: DashboardTrajectoriesSourceType0 | None | Unset = UNSET,
+    success: bool | None | Unset = UNSET,
+    limit: int | Unset = 30,
+) -> Response[ErrorOut | FigureOut]:
+    """Fig. 4: the latest matching demonstrations
+
+    Args:
+        player (None | str | Unset):
+        source (DashboardTrajectoriesSourceType0 | None | Unset):
+        success (bool | None | Unset):
+        limit (int | Unset):  Default: 30.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[ErrorOut | FigureOut]
+    """
+
+    kwargs = _get_kwargs(
+        player=player,
+        source=source,
+        success=success,
+        limit=limit,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    *,
+    client: AuthenticatedClient,
+    player: None | str | Unset = UNSET,
+    source: DashboardTrajectoriesSourceType0 | None | Unset = UNSET,
+    success: bool | None | Unset = UNSET,
+    limit: int | Unset = 30,
+) -> ErrorOut | FigureOut | None:
+    """Fig. 4: the latest matching demonstrations
+
+    Args:
+        player (None | str | Unset):
+        source (DashboardTrajectoriesSourceType0 | None | Unset):
+        success (bool | None | Unset):
+        limit (int | Unset):  Default: 30.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        ErrorOut | FigureOut
+    """
+
+    return sync_detailed(
+        client=client,
+        player=player,
+        source=source,
+        success=success,
+        limit=limit,
+    ).parsed
+
+
+async def asyncio_detailed(
+    *,
+    client: AuthenticatedClient,
+    player: None | str | Unset = UNSET,
+    source: DashboardTrajectoriesSourceType0 | None | Unset = UNSET,
+    success: bool | None | Unset = UNSET,
+    limit: int | Unset = 30,
+) -> Response[ErrorOut | FigureOut]:
+    """Fig. 4: the latest matching demonstrations
+
+    Args:
+        player (None | str | Unset):
+        source (DashboardTrajectoriesSourceType0 | None | Unset):
+        success (bool | None | Unset):
+        limit (int | Unset):  Default: 30.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[ErrorOut | FigureOut]
+    """
+
+    kwargs = _get_kwargs(
+        player=player,
+        source=source,
+        success=success,
+        limit=limit,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    *,
+    client: AuthenticatedClient,
+    player: None | str | Unset = UNSET,
+    source: DashboardTrajectoriesSourceType0 | None | Unset = UNSET,
+    success: bool | None | Unset = UNSET,
+    limit: int | Unset = 30,
+) -> ErrorOut | FigureOut | None:
+    """Fig. 4: the latest matching demonstrations
+
+    Args:
+        player (None | str | Unset):
+        source (DashboardTrajectoriesSourceType0 | None | Unset):
+        success (bool | None | Unset):
+        limit (int | Unset):  Default: 30.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        ErrorOut | FigureOut
+    """
+
+    return (
+        await asyncio_detailed(
+            client=client,
+            player=player,
+            source=source,
+            success=success,
+            limit=limit,
+        )
+    ).parsed

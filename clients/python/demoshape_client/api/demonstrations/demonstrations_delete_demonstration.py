@@ -1,0 +1,190 @@
+from http import HTTPStatus
+from typing import Any
+from urllib.parse import quote
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.deleted import Deleted
+from ...models.error_out import ErrorOut
+from ...types import Response
+
+
+def _get_kwargs(
+    episode_id: str,
+) -> dict[str, Any]:
+
+    _kwargs: dict[str, Any] = {
+        "method": "delete",
+        "url": "/api/demonstrations/{episode_id}".format(
+            episode_id=quote(str(episode_id), safe=""),
+        ),
+    }
+
+    return _kwargs
+
+
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Deleted | ErrorOut | None:
+    if response.status_code == 200:
+        response_200 = Deleted.from_dict(response.json())
+
+        return response_200
+
+    if response.status_code == 401:
+        response_401 = ErrorOut.from_dict(response.json())
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = ErrorOut.from_dict(response.json())
+
+        return response_403
+
+    if response.status_code == 404:
+        response_404 = ErrorOut.from_dict(response.json())
+
+        return response_404
+
+    if response.status_code == 422:
+        response_422 = ErrorOut.from_dict(response.json())
+
+        return response_422
+
+    if response.status_code == 500:
+        response_500 = ErrorOut.from_dict(response.json())
+
+        return response_500
+
+    if response.status_code == 503:
+        response_503 = ErrorOut.from_dict(response.json())
+
+        return response_503
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[Deleted | ErrorOut]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    episode_id: str,
+    *,
+    client: AuthenticatedClient,
+) -> Response[Deleted | ErrorOut]:
+    """Delete Demonstration
+
+     Removes one stored episode (researcher only).
+
+    Args:
+        episode_id (str): <game_id>:<index>
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Deleted | ErrorOut]
+    """
+
+    kwargs = _get_kwargs(
+        episode_id=episode_id,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    episode_id: str,
+    *,
+    client: AuthenticatedClient,
+) -> Deleted | ErrorOut | None:
+    """Delete Demonstration
+
+     Removes one stored episode (researcher only).
+
+    Args:
+        episode_id (str): <game_id>:<index>
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Deleted | ErrorOut
+    """
+
+    return sync_detailed(
+        episode_id=episode_id,
+        client=client,
+    ).parsed
+
+
+async def asyncio_detailed(
+    episode_id: str,
+    *,
+    client: AuthenticatedClient,
+) -> Response[Deleted | ErrorOut]:
+    """Delete Demonstration
+
+     Removes one stored episode (researcher only).
+
+    Args:
+        episode_id (str): <game_id>:<index>
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Deleted | ErrorOut]
+    """
+
+    kwargs = _get_kwargs(
+        episode_id=episode_id,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    episode_id: str,
+    *,
+    client: AuthenticatedClient,
+) -> Deleted | ErrorOut | None:
+    """Delete Demonstration
+
+     Removes one stored episode (researcher only).
+
+    Args:
+        episode_id (str): <game_id>:<index>
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Deleted | ErrorOut
+    """
+
+    return (
+        await asyncio_detailed(
+            episode_id=episode_id,
+            client=client,
+        )
+    ).parsed

@@ -1,0 +1,349 @@
+import datetime
+from http import HTTPStatus
+from typing import Any
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.demonstration_page import DemonstrationPage
+from ...models.demonstrations_list_demonstrations_source_type_0 import (
+    DemonstrationsListDemonstrationsSourceType0,
+)
+from ...models.error_out import ErrorOut
+from ...types import UNSET, Response, Unset
+
+
+def _get_kwargs(
+    *,
+    limit: int | Unset = 50,
+    offset: int | Unset = 0,
+    player: None | str | Unset = UNSET,
+    success: bool | None | Unset = UNSET,
+    source: DemonstrationsListDemonstrationsSourceType0 | None | Unset = UNSET,
+    since: datetime.datetime | None | Unset = UNSET,
+    until: datetime.datetime | None | Unset = UNSET,
+    min_length: int | None | Unset = UNSET,
+    game_id: None | str | Unset = UNSET,
+) -> dict[str, Any]:
+
+    params: dict[str, Any] = {}
+
+    params["limit"] = limit
+
+    params["offset"] = offset
+
+    json_player: None | str | Unset
+    if isinstance(player, Unset):
+        json_player = UNSET
+    else:
+        json_player = player
+    params["player"] = json_player
+
+    json_success: bool | None | Unset
+    if isinstance(success, Unset):
+        json_success = UNSET
+    else:
+        json_success = success
+    params["success"] = json_success
+
+    json_source: None | str | Unset
+    if isinstance(source, Unset):
+        json_source = UNSET
+    elif isinstance(source, DemonstrationsListDemonstrationsSourceType0):
+        json_source = source.value
+    else:
+        json_source = source
+    params["source"] = json_source
+
+    json_since: None | str | Unset
+    if isinstance(since, Unset):
+        json_since = UNSET
+    elif isinstance(since, datetime.datetime):
+        json_since = since.isoformat()
+    else:
+        json_since = since
+    params["since"] = json_since
+
+    json_until: None | str | Unset
+    if isinstance(until, Unset):
+        json_until = UNSET
+    elif isinstance(until, datetime.datetime):
+        json_until = until.isoformat()
+    else:
+        json_until = until
+    params["until"] = json_until
+
+    json_min_length: int | None | Unset
+    if isinstance(min_length, Unset):
+        json_min_length = UNSET
+    else:
+        json_min_length = min_length
+    params["min_length"] = json_min_length
+
+    json_game_id: None | str | Unset
+    if isinstance(game_id, Unset):
+        json_game_id = UNSET
+    else:
+        json_game_id = game_id
+    params["game_id"] = json_game_id
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
+    _kwargs: dict[str, Any] = {
+        "method": "get",
+        "url": "/api/demonstrations",
+        "params": params,
+    }
+
+    return _kwargs
+
+
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> DemonstrationPage | ErrorOut | None:
+    if response.status_code == 200:
+        response_200 = DemonstrationPage.from_dict(response.json())
+
+        return response_200
+
+    if response.status_code == 422:
+        response_422 = ErrorOut.from_dict(response.json())
+
+        return response_422
+
+    if response.status_code == 500:
+        response_500 = ErrorOut.from_dict(response.json())
+
+        return response_500
+
+    if response.status_code == 503:
+        response_503 = ErrorOut.from_dict(response.json())
+
+        return response_503
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[DemonstrationPage | ErrorOut]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    *,
+    client: AuthenticatedClient | Client,
+    limit: int | Unset = 50,
+    offset: int | Unset = 0,
+    player: None | str | Unset = UNSET,
+    success: bool | None | Unset = UNSET,
+    source: DemonstrationsListDemonstrationsSourceType0 | None | Unset = UNSET,
+    since: datetime.datetime | None | Unset = UNSET,
+    until: datetime.datetime | None | Unset = UNSET,
+    min_length: int | None | Unset = UNSET,
+    game_id: None | str | Unset = UNSET,
+) -> Response[DemonstrationPage | ErrorOut]:
+    """List Demonstrations
+
+     Stored episodes matching the filters, oldest first, one page at a time.
+
+    Args:
+        limit (int | Unset):  Default: 50.
+        offset (int | Unset):  Default: 0.
+        player (None | str | Unset):
+        success (bool | None | Unset):
+        source (DemonstrationsListDemonstrationsSourceType0 | None | Unset):
+        since (datetime.datetime | None | Unset): ISO 8601 date or date-time
+        until (datetime.datetime | None | Unset): ISO 8601 date or date-time
+        min_length (int | None | Unset):
+        game_id (None | str | Unset):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[DemonstrationPage | ErrorOut]
+    """
+
+    kwargs = _get_kwargs(
+        limit=limit,
+        offset=offset,
+        player=player,
+        success=success,
+        source=source,
+        since=since,
+        until=until,
+        min_length=min_length,
+        game_id=game_id,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    *,
+    client: AuthenticatedClient | Client,
+    limit: int | Unset = 50,
+    offset: int | Unset = 0,
+    player: None | str | Unset = UNSET,
+    success: bool | None | Unset = UNSET,
+    source: DemonstrationsListDemonstrationsSourceType0 | None | Unset = UNSET,
+    since: datetime.datetime | None | Unset = UNSET,
+    until: datetime.datetime | None | Unset = UNSET,
+    min_length: int | None | Unset = UNSET,
+    game_id: None | str | Unset = UNSET,
+) -> DemonstrationPage | ErrorOut | None:
+    """List Demonstrations
+
+     Stored episodes matching the filters, oldest first, one page at a time.
+
+    Args:
+        limit (int | Unset):  Default: 50.
+        offset (int | Unset):  Default: 0.
+        player (None | str | Unset):
+        success (bool | None | Unset):
+        source (DemonstrationsListDemonstrationsSourceType0 | None | Unset):
+        since (datetime.datetime | None | Unset): ISO 8601 date or date-time
+        until (datetime.datetime | None | Unset): ISO 8601 date or date-time
+        min_length (int | None | Unset):
+        game_id (None | str | Unset):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        DemonstrationPage | ErrorOut
+    """
+
+    return sync_detailed(
+        client=client,
+        limit=limit,
+        offset=offset,
+        player=player,
+        success=success,
+        source=source,
+        since=since,
+        until=until,
+        min_length=min_length,
+        game_id=game_id,
+    ).parsed
+
+
+async def asyncio_detailed(
+    *,
+    client: AuthenticatedClient | Client,
+    limit: int | Unset = 50,
+    offset: int | Unset = 0,
+    player: None | str | Unset = UNSET,
+    success: bool | None | Unset = UNSET,
+    source: DemonstrationsListDemonstrationsSourceType0 | None | Unset = UNSET,
+    since: datetime.datetime | None | Unset = UNSET,
+    until: datetime.datetime | None | Unset = UNSET,
+    min_length: int | None | Unset = UNSET,
+    game_id: None | str | Unset = UNSET,
+) -> Response[DemonstrationPage | ErrorOut]:
+    """List Demonstrations
+
+     Stored episodes matching the filters, oldest first, one page at a time.
+
+    Args:
+        limit (int | Unset):  Default: 50.
+        offset (int | Unset):  Default: 0.
+        player (None | str | Unset):
+        success (bool | None | Unset):
+        source (DemonstrationsListDemonstrationsSourceType0 | None | Unset):
+        since (datetime.datetime | None | Unset): ISO 8601 date or date-time
+        until (datetime.datetime | None | Unset): ISO 8601 date or date-time
+        min_length (int | None | Unset):
+        game_id (None | str | Unset):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[DemonstrationPage | ErrorOut]
+    """
+
+    kwargs = _get_kwargs(
+        limit=limit,
+        offset=offset,
+        player=player,
+        success=success,
+        source=source,
+        since=since,
+        until=until,
+        min_length=min_length,
+        game_id=game_id,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    *,
+    client: AuthenticatedClient | Client,
+    limit: int | Unset = 50,
+    offset: int | Unset = 0,
+    player: None | str | Unset = UNSET,
+    success: bool | None | Unset = UNSET,
+    source: DemonstrationsListDemonstrationsSourceType0 | None | Unset = UNSET,
+    since: datetime.datetime | None | Unset = UNSET,
+    until: datetime.datetime | None | Unset = UNSET,
+    min_length: int | None | Unset = UNSET,
+    game_id: None | str | Unset = UNSET,
+) -> DemonstrationPage | ErrorOut | None:
+    """List Demonstrations
+
+     Stored episodes matching the filters, oldest first, one page at a time.
+
+    Args:
+        limit (int | Unset):  Default: 50.
+        offset (int | Unset):  Default: 0.
+        player (None | str | Unset):
+        success (bool | None | Unset):
+        source (DemonstrationsListDemonstrationsSourceType0 | None | Unset):
+        since (datetime.datetime | None | Unset): ISO 8601 date or date-time
+        until (datetime.datetime | None | Unset): ISO 8601 date or date-time
+        min_length (int | None | Unset):
+        game_id (None | str | Unset):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        DemonstrationPage | ErrorOut
+    """
+
+    return (
+        await asyncio_detailed(
+            client=client,
+            limit=limit,
+            offset=offset,
+            player=player,
+            success=success,
+            source=source,
+            since=since,
+            until=until,
+            min_length=min_length,
+            game_id=game_id,
+        )
+    ).parsed

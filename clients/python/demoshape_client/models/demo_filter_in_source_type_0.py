@@ -1,0 +1,9 @@
+from enum import StrEnum
+
+
+class DemoFilterInSourceType0(StrEnum):
+    BOT = "bot"
+    HUMAN = "human"
+
+    def __str__(self) -> str:
+        return str(self.value)

@@ -1,0 +1,150 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, TypeVar, cast
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..models.demonstration_summary_source import DemonstrationSummarySource
+
+T = TypeVar("T", bound="DemonstrationSummary")
+
+
+@_attrs_define
+class DemonstrationSummary:
+    """A stored episode without its trajectory.
+
+    Attributes:
+        episode_id (str): <game_id>:<index>
+        game_id (str):
+        episode_index (int):
+        player (str):
+        source (DemonstrationSummarySource):
+        success (bool):
+        complete (bool):
+        length (int):
+        start_tick (int):
+        window_middle (float):
+        created_at (None | str): ISO 8601
+    """
+
+    episode_id: str
+    game_id: str
+    episode_index: int
+    player: str
+    source: DemonstrationSummarySource
+    success: bool
+    complete: bool
+    length: int
+    start_tick: int
+    window_middle: float
+    created_at: None | str
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        episode_id = self.episode_id
+
+        game_id = self.game_id
+
+        episode_index = self.episode_index
+
+        player = self.player
+
+        source = self.source.value
+
+        success = self.success
+
+        complete = self.complete
+
+        length = self.length
+
+        start_tick = self.start_tick
+
+        window_middle = self.window_middle
+
+        created_at: None | str
+        created_at = self.created_at
+
+        field_dict: dict[str, Any] = {}
+        field_dict.update(self.additional_properties)
+        field_dict.update(
+            {
+                "episode_id": episode_id,
+                "game_id": game_id,
+                "episode_index": episode_index,
+                "player": player,
+                "source": source,
+                "success": success,
+                "complete": complete,
+                "length": length,
+                "start_tick": start_tick,
+                "window_middle": window_middle,
+                "created_at": created_at,
+            }
+        )
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        d = dict(src_dict)
+        episode_id = d.pop("episode_id")
+
+        game_id = d.pop("game_id")
+
+        episode_index = d.pop("episode_index")
+
+        player = d.pop("player")
+
+        source = DemonstrationSummarySource(d.pop("source"))
+
+        success = d.pop("success")
+
+        complete = d.pop("complete")
+
+        length = d.pop("length")
+
+        start_tick = d.pop("start_tick")
+
+        window_middle = d.pop("window_middle")
+
+        def _parse_created_at(data: object) -> None | str:
+            if data is None:
+                return data
+            return cast(None | str, data)
+
+        created_at = _parse_created_at(d.pop("created_at"))
+
+        demonstration_summary = cls(
+            episode_id=episode_id,
+            game_id=game_id,
+            episode_index=episode_index,
+            player=player,
+            source=source,
+            success=success,
+            complete=complete,
+            length=length,
+            start_tick=start_tick,
+            window_middle=window_middle,
+            created_at=created_at,
+        )
+
+        demonstration_summary.additional_properties = d
+        return demonstration_summary
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties

@@ -1,0 +1,77 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, TypeVar, cast
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+T = TypeVar("T", bound="RadiusSummary")
+
+
+@_attrs_define
+class RadiusSummary:
+    """
+    Attributes:
+        coefficients (list[float]):
+        r2 (float):
+        demos (int):
+    """
+
+    coefficients: list[float]
+    r2: float
+    demos: int
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        coefficients = self.coefficients
+
+        r2 = self.r2
+
+        demos = self.demos
+
+        field_dict: dict[str, Any] = {}
+        field_dict.update(self.additional_properties)
+        field_dict.update(
+            {
+                "coefficients": coefficients,
+                "r2": r2,
+                "demos": demos,
+            }
+        )
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        d = dict(src_dict)
+        coefficients = cast(list[float], d.pop("coefficients"))
+
+        r2 = d.pop("r2")
+
+        demos = d.pop("demos")
+
+        radius_summary = cls(
+            coefficients=coefficients,
+            r2=r2,
+            demos=demos,
+        )
+
+        radius_summary.additional_properties = d
+        return radius_summary
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties

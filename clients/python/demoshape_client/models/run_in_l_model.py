@@ -1,0 +1,10 @@
+from enum import StrEnum
+
+
+class RunInLModel(StrEnum):
+    LSTSQ = "lstsq"
+    NNLS = "nnls"
+    RIDGE = "ridge"
+
+    def __str__(self) -> str:
+        return str(self.value)
