@@ -35,6 +35,8 @@ CALLS: Counter[str] = Counter()
 
 @schemathesis.serializer("application/x-ndjson")
 def _ndjson(_ctx: Any, value: Any) -> bytes:
+    if isinstance(value, bytes):  # the import's body is declared binary (the typed client sends a file)
+        return value
     return value.encode() if isinstance(value, str) else (json.dumps(value) + "\n").encode()
 
 
@@ -43,6 +45,8 @@ STATEFUL = {"/api/demonstrations/import", "/api/analyses", "/api/runs", "/api/sw
 layout, but only valid demonstrations or layouts are accepted; an analysis needs stored demonstrations to match
 its filter, a run an analysis with enough of them, a sweep setting names the schema leaves open. A rejected
 "valid" request there is no failure (a 5xx or an undocumented response still is)."""
+STATEFUL |= {"/api/demonstrations/export.parquet"}
+"""A Parquet export needs stored demonstrations matching its filter (an empty selection is a 422)."""
 
 
 def _as_received(text: str) -> list[Any]:
