@@ -27,7 +27,6 @@ _CODES = {
     422: "invalid_request",
     429: "rate_limited",
     500: "internal",
-    501: "not_implemented",
     503: "unavailable",
 }
 

@@ -62,9 +62,12 @@ def test_the_download_needs_the_researcher_token(client: TestClient) -> None:
     assert client.get(URL, headers={"Authorization": "Bearer wrong"}).status_code == 403
 
 
-def test_an_empty_selection_or_a_bad_filter_is_422(client: TestClient) -> None:
+def test_an_empty_selection_is_404_and_a_bad_filter_422(client: TestClient) -> None:
     r = client.get(URL, params={"player": "nobody"}, headers=AUTH)
-    assert (r.status_code, r.json()) == (422, error("empty_selection", "the filter selects no demonstrations"))
+    assert (r.status_code, r.json()) == (
+        404,
+        error("no_demonstrations", "the filter matches no demonstration: nothing to export"),
+    )
     assert client.get(URL, params={"min_length": "-1"}, headers=AUTH).status_code == 422
     assert client.get(URL, params={"colour": "red"}, headers=AUTH).status_code == 422
 
@@ -74,5 +77,5 @@ def test_without_pyarrow_the_download_says_how_to_get_it(client: TestClient, mon
     r = client.get(URL, headers=AUTH)
     assert r.status_code == 501
     assert r.json() == error(
-        "not_implemented", "this server was installed without pyarrow: pip install 'demoshape[parquet]'"
+        "extra_missing", "the Parquet export needs the parquet extra (pip install 'demoshape[parquet]')"
     )

@@ -46,7 +46,7 @@ layout, but only valid demonstrations or layouts are accepted; an analysis needs
 its filter, a run an analysis with enough of them, a sweep setting names the schema leaves open. A rejected
 "valid" request there is no failure (a 5xx or an undocumented response still is)."""
 STATEFUL |= {"/api/demonstrations/export.parquet"}
-"""A Parquet export needs stored demonstrations matching its filter (an empty selection is a 422)."""
+"""A Parquet export needs stored demonstrations matching its filter (an empty selection is a 404)."""
 
 
 def _as_received(text: str) -> list[Any]:

@@ -37,21 +37,21 @@ BATCH = 500
             "content": {"application/zip": {"schema": {"type": "string", "format": "binary"}}},
             "description": "the Parquet dataset's folder, zipped",
         },
-        **responses(401, 403, 422, 501),
+        **responses(401, 403, 404, 422, 501),
     },
 )
 def export_parquet(db: DbDep, f: FilterDep) -> FileResponse:
     """The matching episodes as a LeRobot-v3-style Parquet dataset (``meta/info.json``, ``meta/episodes/``,
-    ``data/``), zipped. 422 ``empty_selection`` when the filter selects nothing; 501 when the server was
-    installed without pyarrow (``pip install 'demoshape[parquet]'``)."""
+    ``data/``), zipped. 404 ``no_demonstrations`` when the filter matches nothing (as the other exports);
+    501 ``extra_missing`` when the server was installed without pyarrow (``pip install 'demoshape[parquet]'``)."""
     if importlib.util.find_spec("pyarrow") is None:
         raise ApiError(
-            501, "not_implemented", "this server was installed without pyarrow: pip install 'demoshape[parquet]'"
+            501, "extra_missing", "the Parquet export needs the parquet extra (pip install 'demoshape[parquet]')"
         )
     from demoshape.datasets import parquet_format
 
     if data.count_demonstrations(db, f) == 0:
-        raise ApiError(422, "empty_selection", "the filter selects no demonstrations")
+        raise ApiError(404, "no_demonstrations", "the filter matches no demonstration: nothing to export")
     tmp = Path(tempfile.mkdtemp(prefix="demoshape-parquet-"))
     try:
         folder = tmp / "demonstrations"
@@ -65,7 +65,7 @@ def export_parquet(db: DbDep, f: FilterDep) -> FileResponse:
         shutil.rmtree(folder)
     except parquet_format.EmptySelection:  # deleted between the count and the read
         shutil.rmtree(tmp, ignore_errors=True)
-        raise ApiError(422, "empty_selection", "the filter selects no demonstrations") from None
+        raise ApiError(404, "no_demonstrations", "the filter matches no demonstration: nothing to export") from None
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise

@@ -109,6 +109,11 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_403
 
+    if response.status_code == 404:
+        response_404 = ErrorOut.from_dict(response.json())
+
+        return response_404
+
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
 
@@ -158,8 +163,10 @@ def sync_detailed(
     """Export Parquet
 
      The matching episodes as a LeRobot-v3-style Parquet dataset (``meta/info.json``, ``meta/episodes/``,
-    ``data/``), zipped. 422 ``empty_selection`` when the filter selects nothing; 501 when the server was
-    installed without pyarrow (``pip install 'demoshape[parquet]'``).
+    ``data/``), zipped. 404 ``no_demonstrations`` when the filter matches nothing (as the other
+    exports);
+    501 ``extra_missing`` when the server was installed without pyarrow (``pip install
+    'demoshape[parquet]'``).
 
     Args:
         player (None | str | Unset):
@@ -209,8 +216,10 @@ def sync(
     """Export Parquet
 
      The matching episodes as a LeRobot-v3-style Parquet dataset (``meta/info.json``, ``meta/episodes/``,
-    ``data/``), zipped. 422 ``empty_selection`` when the filter selects nothing; 501 when the server was
-    installed without pyarrow (``pip install 'demoshape[parquet]'``).
+    ``data/``), zipped. 404 ``no_demonstrations`` when the filter matches nothing (as the other
+    exports);
+    501 ``extra_missing`` when the server was installed without pyarrow (``pip install
+    'demoshape[parquet]'``).
 
     Args:
         player (None | str | Unset):
@@ -255,8 +264,10 @@ async def asyncio_detailed(
     """Export Parquet
 
      The matching episodes as a LeRobot-v3-style Parquet dataset (``meta/info.json``, ``meta/episodes/``,
-    ``data/``), zipped. 422 ``empty_selection`` when the filter selects nothing; 501 when the server was
-    installed without pyarrow (``pip install 'demoshape[parquet]'``).
+    ``data/``), zipped. 404 ``no_demonstrations`` when the filter matches nothing (as the other
+    exports);
+    501 ``extra_missing`` when the server was installed without pyarrow (``pip install
+    'demoshape[parquet]'``).
 
     Args:
         player (None | str | Unset):
@@ -304,8 +315,10 @@ async def asyncio(
     """Export Parquet
 
      The matching episodes as a LeRobot-v3-style Parquet dataset (``meta/info.json``, ``meta/episodes/``,
-    ``data/``), zipped. 422 ``empty_selection`` when the filter selects nothing; 501 when the server was
-    installed without pyarrow (``pip install 'demoshape[parquet]'``).
+    ``data/``), zipped. 404 ``no_demonstrations`` when the filter matches nothing (as the other
+    exports);
+    501 ``extra_missing`` when the server was installed without pyarrow (``pip install
+    'demoshape[parquet]'``).
 
     Args:
         player (None | str | Unset):
