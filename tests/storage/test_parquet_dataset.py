@@ -27,9 +27,13 @@ from demoshape.storage.models import GameRecord, GameStatus
 GAMES = 6
 
 
-@pytest.fixture(scope="module")
-def db_url(tmp_path_factory: pytest.TempPathFactory) -> str:
-    return f"sqlite:///{tmp_path_factory.mktemp('parquet') / 'demoshape.sqlite3'}"
+@pytest.fixture(scope="module", params=["sqlite", "postgresql"])
+def db_url(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory) -> str:
+    """One database per backend: the keyset pagination compares (created_at, id) in SQL."""
+    if request.param == "sqlite":
+        return f"sqlite:///{tmp_path_factory.mktemp('parquet') / 'demoshape.sqlite3'}"
+    url: str = request.getfixturevalue("postgres").new_database()
+    return url
 
 
 @pytest.fixture(scope="module")
