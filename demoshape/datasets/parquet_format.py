@@ -214,7 +214,7 @@ def write_parquet(
         data.close()
         episodes.close()
     if summary.episodes == 0:
-        raise EmptySelection("the filter selects no demonstrations")
+        raise EmptySelection("the filter matches no demonstration: nothing to export")
     summary.games = len(games)
     meta = out_dir / "meta"
     (meta / "stats.json").write_text(json.dumps(stats.document(), indent=2) + "\n")

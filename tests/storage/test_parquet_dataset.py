@@ -165,6 +165,6 @@ def test_the_cli_writes_the_filtered_selection_and_exits_2_on_nothing(
     assert json.loads((out / "meta" / "info.json").read_text())["filter"] == {"player": "player1"}
     empty = tmp_path / "empty"
     assert main(["export", "--format", "parquet", "--out", str(empty), "--database", db_url, "--player", "x"]) == 2
-    assert "selects no demonstrations" in capsys.readouterr().err
+    assert "matches no demonstration: nothing to export" in capsys.readouterr().err
     assert main(["export", "--format", "parquet", "--out", str(out), "--database", db_url]) == 2  # not empty
     assert "not an empty folder" in capsys.readouterr().err
