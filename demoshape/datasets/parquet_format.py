@@ -80,6 +80,9 @@ EPISODES_SCHEMA = pa.schema(
         pa.field("window_middle", pa.float64()),
         pa.field("created_at", pa.timestamp("us", tz="UTC")),
         pa.field("physics", pa.string()),
+        pa.field("label_excluded", pa.bool_()),
+        pa.field("label_quality", pa.string()),
+        pa.field("label_reason", pa.string()),
     ]
 )
 
@@ -273,6 +276,9 @@ def _episodes_table(
         "window_middle": [e.window_middle for e in batch],
         "created_at": [_utc(e.created_at) for e in batch],
         "physics": [json.dumps(e.physics, sort_keys=True) for e in batch],
+        "label_excluded": [e.labels.excluded if e.labels else None for e in batch],
+        "label_quality": [e.labels.quality if e.labels else None for e in batch],
+        "label_reason": [e.labels.reason if e.labels else None for e in batch],
     }
     return pa.table(columns, schema=EPISODES_SCHEMA)
 

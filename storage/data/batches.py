@@ -23,6 +23,15 @@ from demoshape.storage.models import EpisodeRecord, GameRecord, GameStatus, Play
 
 
 @dataclass(frozen=True)
+class EpisodeLabels:
+    """The curation labels in effect for one episode (its own, else its game's): each may be unset."""
+
+    excluded: bool | None = None
+    quality: str | None = None
+    reason: str | None = None
+
+
+@dataclass(frozen=True)
 class StoredEpisode:
     """One stored episode with what an export writes about it (its game's seed, physics, player, source)."""
 
@@ -42,6 +51,8 @@ class StoredEpisode:
     physics: dict[str, Any]
     player: str
     arrays: dict[str, np.ndarray]
+    labels: EpisodeLabels | None = None
+    """The researcher's curation labels in effect for the episode, where the database has them."""
 
     @property
     def recorded(self) -> bool:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Iterator
+from dataclasses import replace
 from pathlib import Path
 
 import datasets
@@ -21,6 +22,7 @@ from demoshape.core.demos_format import Demonstration, from_game
 from demoshape.core.flappy import TRAJECTORY_FIELDS
 from demoshape.datasets.parquet_format import EmptySelection, Layout, filter_document, write_parquet
 from demoshape.storage import data
+from demoshape.storage.data.batches import EpisodeLabels
 from demoshape.storage.db import make_engine, make_sessionmaker, upgrade
 from demoshape.storage.models import GameRecord, GameStatus
 
@@ -84,6 +86,7 @@ def _check_tables(
         assert episodes["source"][k] == d.source
         assert episodes["length"][k] == d.length
         assert json.loads(str(episodes["physics"][k])) == d.physics.to_dict()
+        assert [episodes[f"label_{x}"][k] for x in ("excluded", "quality", "reason")] == [None, None, None]
         lo, hi = episodes["dataset_from_index"][k], episodes["dataset_to_index"][k]
         assert isinstance(lo, int) and isinstance(hi, int) and hi - lo == d.length
         assert rows["episode_index"][lo:hi] == [k] * d.length
@@ -168,3 +171,16 @@ def test_the_cli_writes_the_filtered_selection_and_exits_2_on_nothing(
     assert "matches no demonstration: nothing to export" in capsys.readouterr().err
     assert main(["export", "--format", "parquet", "--out", str(out), "--database", db_url]) == 2  # not empty
     assert "not an empty folder" in capsys.readouterr().err
+
+
+def test_labels_in_effect_are_written_where_the_episodes_carry_them(
+    sessions: sessionmaker[Session], tmp_path: Path
+) -> None:
+    with sessions.begin() as db:
+        (batch,) = list(data.iter_episode_batches(db, data.DemoFilter(game_id="game-1"), batch=1000))
+    labelled = [replace(e, labels=EpisodeLabels(excluded=True, quality="poor", reason="hovers")) for e in batch[:2]]
+    write_parquet(tmp_path / "ds", [labelled + batch[2:]], filter_used={})
+    episodes = pq.read_table(tmp_path / "ds" / "meta" / "episodes").to_pydict()
+    assert episodes["label_excluded"] == [True, True] + [None] * (len(batch) - 2)
+    assert episodes["label_quality"][:3] == ["poor", "poor", None]
+    assert episodes["label_reason"][:3] == ["hovers", "hovers", None]
