@@ -1,5 +1,5 @@
-"""A client library for accessing demoshape recording server"""
 
+""" A client library for accessing demoshape recording server """
 from .client import AuthenticatedClient, Client
 
 __all__ = (

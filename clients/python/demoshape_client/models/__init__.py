@@ -1,4 +1,4 @@
-"""Contains all the data models used in inputs/outputs"""
+""" Contains all the data models used in inputs/outputs """
 
 from .analysis_in import AnalysisIn
 from .analysis_in_count_target import AnalysisInCountTarget
@@ -15,9 +15,7 @@ from .dashboard_compare_what import DashboardCompareWhat
 from .dashboard_counts_source_type_0 import DashboardCountsSourceType0
 from .dashboard_run_curves_what import DashboardRunCurvesWhat
 from .dashboard_run_values_which import DashboardRunValuesWhich
-from .dashboard_success_over_time_source_type_0 import (
-    DashboardSuccessOverTimeSourceType0,
-)
+from .dashboard_success_over_time_source_type_0 import DashboardSuccessOverTimeSourceType0
 from .dashboard_trajectories_source_type_0 import DashboardTrajectoriesSourceType0
 from .deleted import Deleted
 from .demo_filter_in import DemoFilterIn
@@ -29,16 +27,10 @@ from .demonstration_out_trajectory import DemonstrationOutTrajectory
 from .demonstration_page import DemonstrationPage
 from .demonstration_summary import DemonstrationSummary
 from .demonstration_summary_source import DemonstrationSummarySource
-from .demonstrations_export_jsonl_source_type_0 import (
-    DemonstrationsExportJsonlSourceType0,
-)
+from .demonstrations_export_jsonl_source_type_0 import DemonstrationsExportJsonlSourceType0
 from .demonstrations_export_npz_source_type_0 import DemonstrationsExportNpzSourceType0
-from .demonstrations_export_parquet_source_type_0 import (
-    DemonstrationsExportParquetSourceType0,
-)
-from .demonstrations_list_demonstrations_source_type_0 import (
-    DemonstrationsListDemonstrationsSourceType0,
-)
+from .demonstrations_export_parquet_source_type_0 import DemonstrationsExportParquetSourceType0
+from .demonstrations_list_demonstrations_source_type_0 import DemonstrationsListDemonstrationsSourceType0
 from .error_detail import ErrorDetail
 from .error_out import ErrorOut
 from .figure_out import FigureOut

@@ -1,25 +1,32 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar, cast
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
 from ..models.analysis_in_count_target import AnalysisInCountTarget
 from ..models.analysis_in_l_model import AnalysisInLModel
 from ..types import UNSET, Unset
+from typing import cast
 
 if TYPE_CHECKING:
-    from ..models.demo_filter_in import DemoFilterIn
+  from ..models.demo_filter_in import DemoFilterIn
+
+
+
 
 
 T = TypeVar("T", bound="AnalysisIn")
 
 
+
 @_attrs_define
 class AnalysisIn:
-    """An analysis: which demonstrations (a filter), the counting radii, the beacon seed and the agent space and
+    """ An analysis: which demonstrations (a filter), the counting radii, the beacon seed and the agent space and
     L choices.
 
         Attributes:
@@ -44,9 +51,9 @@ class AnalysisIn:
             cv_folds (int | Unset): Folds of the cross-validated R^2 reported beside the in-sample one (states split at
                 random). Default: 5.
             cv_seed (int | Unset): Seeds the split of the states into the cross-validation folds. Default: 0.
-    """
+     """
 
-    name: str | Unset = ""
+    name: str | Unset = ''
     filter_: DemoFilterIn | Unset = UNSET
     radii: list[float] | Unset = UNSET
     beacon_seed: int | Unset = 0
@@ -59,7 +66,12 @@ class AnalysisIn:
     cv_seed: int | Unset = 0
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
+
+
+
+
     def to_dict(self) -> dict[str, Any]:
+        from ..models.demo_filter_in import DemoFilterIn # noqa: PLC0415
         name = self.name
 
         filter_: dict[str, Any] | Unset = UNSET
@@ -70,6 +82,8 @@ class AnalysisIn:
         if not isinstance(self.radii, Unset):
             radii = self.radii
 
+
+
         beacon_seed = self.beacon_seed
 
         distance_unit = self.distance_unit
@@ -78,13 +92,17 @@ class AnalysisIn:
         if not isinstance(self.source_beacons, Unset):
             source_beacons = self.source_beacons
 
+
+
         count_target: str | Unset = UNSET
         if not isinstance(self.count_target, Unset):
             count_target = self.count_target.value
 
+
         l_model: str | Unset = UNSET
         if not isinstance(self.l_model, Unset):
             l_model = self.l_model.value
+
 
         ridge_penalty = self.ridge_penalty
 
@@ -92,9 +110,11 @@ class AnalysisIn:
 
         cv_seed = self.cv_seed
 
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update({})
+        field_dict.update({
+        })
         if name is not UNSET:
             field_dict["name"] = name
         if filter_ is not UNSET:
@@ -120,21 +140,26 @@ class AnalysisIn:
 
         return field_dict
 
+
+
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.demo_filter_in import DemoFilterIn  # noqa: PLC0415
-
+        from ..models.demo_filter_in import DemoFilterIn # noqa: PLC0415
         d = dict(src_dict)
         name = d.pop("name", UNSET)
 
         _filter_ = d.pop("filter", UNSET)
         filter_: DemoFilterIn | Unset
-        if isinstance(_filter_, Unset):
+        if isinstance(_filter_,  Unset):
             filter_ = UNSET
         else:
             filter_ = DemoFilterIn.from_dict(_filter_)
 
+
+
+
         radii = cast(list[float], d.pop("radii", UNSET))
+
 
         beacon_seed = d.pop("beacon_seed", UNSET)
 
@@ -142,19 +167,26 @@ class AnalysisIn:
 
         source_beacons = cast(list[float], d.pop("source_beacons", UNSET))
 
+
         _count_target = d.pop("count_target", UNSET)
         count_target: AnalysisInCountTarget | Unset
-        if isinstance(_count_target, Unset):
+        if isinstance(_count_target,  Unset):
             count_target = UNSET
         else:
             count_target = AnalysisInCountTarget(_count_target)
 
+
+
+
         _l_model = d.pop("l_model", UNSET)
         l_model: AnalysisInLModel | Unset
-        if isinstance(_l_model, Unset):
+        if isinstance(_l_model,  Unset):
             l_model = UNSET
         else:
             l_model = AnalysisInLModel(_l_model)
+
+
+
 
         ridge_penalty = d.pop("ridge_penalty", UNSET)
 
@@ -175,6 +207,7 @@ class AnalysisIn:
             cv_folds=cv_folds,
             cv_seed=cv_seed,
         )
+
 
         analysis_in.additional_properties = d
         return analysis_in

@@ -1,6 +1,5 @@
 from enum import StrEnum
 
-
 class AnalysisInCountTarget(StrEnum):
     LOG1P = "log1p"
     N = "n"

@@ -1,6 +1,5 @@
 from enum import StrEnum
 
-
 class AnalysisInLModel(StrEnum):
     LSTSQ = "lstsq"
     NNLS = "nnls"

@@ -1,31 +1,44 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+from typing import cast
+
 if TYPE_CHECKING:
-    from ..models.analysis_list_item import AnalysisListItem
+  from ..models.analysis_list_item import AnalysisListItem
+
+
+
 
 
 T = TypeVar("T", bound="AnalysisList")
 
 
+
 @_attrs_define
 class AnalysisList:
-    """
-    Attributes:
-        total (int):
-        items (list[AnalysisListItem]):
-    """
+    """ 
+        Attributes:
+            total (int):
+            items (list[AnalysisListItem]):
+     """
 
     total: int
     items: list[AnalysisListItem]
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
+
+
+
+
     def to_dict(self) -> dict[str, Any]:
+        from ..models.analysis_list_item import AnalysisListItem # noqa: PLC0415
         total = self.total
 
         items = []
@@ -33,35 +46,41 @@ class AnalysisList:
             items_item = items_item_data.to_dict()
             items.append(items_item)
 
+
+
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "total": total,
-                "items": items,
-            }
-        )
+        field_dict.update({
+            "total": total,
+            "items": items,
+        })
 
         return field_dict
 
+
+
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.analysis_list_item import AnalysisListItem  # noqa: PLC0415
-
+        from ..models.analysis_list_item import AnalysisListItem # noqa: PLC0415
         d = dict(src_dict)
         total = d.pop("total")
 
         items = []
         _items = d.pop("items")
-        for items_item_data in _items:
+        for items_item_data in (_items):
             items_item = AnalysisListItem.from_dict(items_item_data)
 
+
+
             items.append(items_item)
+
 
         analysis_list = cls(
             total=total,
             items=items,
         )
+
 
         analysis_list.additional_properties = d
         return analysis_list

@@ -1,33 +1,41 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar, cast
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+from typing import cast
+
 if TYPE_CHECKING:
-    from ..models.analysis_list_item_params import AnalysisListItemParams
-    from ..models.analysis_list_item_summary_type_0 import AnalysisListItemSummaryType0
-    from ..models.job_out import JobOut
+  from ..models.analysis_list_item_params import AnalysisListItemParams
+  from ..models.analysis_list_item_summary_type_0 import AnalysisListItemSummaryType0
+  from ..models.job_out import JobOut
+
+
+
 
 
 T = TypeVar("T", bound="AnalysisListItem")
 
 
+
 @_attrs_define
 class AnalysisListItem:
-    """An analysis in a list: the number of its demonstrations instead of their ids, a summary per radius.
+    """ An analysis in a list: the number of its demonstrations instead of their ids, a summary per radius.
 
-    Attributes:
-        id (str):
-        name (str):
-        params (AnalysisListItemParams):
-        job (JobOut | None):
-        created_at (None | str):
-        demonstrations (int):
-        summary (AnalysisListItemSummaryType0 | None):
-    """
+        Attributes:
+            id (str):
+            name (str):
+            params (AnalysisListItemParams):
+            job (JobOut | None):
+            created_at (None | str):
+            demonstrations (int):
+            summary (AnalysisListItemSummaryType0 | None):
+     """
 
     id: str
     name: str
@@ -38,12 +46,14 @@ class AnalysisListItem:
     summary: AnalysisListItemSummaryType0 | None
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
-    def to_dict(self) -> dict[str, Any]:
-        from ..models.analysis_list_item_summary_type_0 import (
-            AnalysisListItemSummaryType0,  # noqa: PLC0415
-        )
-        from ..models.job_out import JobOut  # noqa: PLC0415
 
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.analysis_list_item_params import AnalysisListItemParams # noqa: PLC0415
+        from ..models.analysis_list_item_summary_type_0 import AnalysisListItemSummaryType0 # noqa: PLC0415
+        from ..models.job_out import JobOut # noqa: PLC0415
         id = self.id
 
         name = self.name
@@ -67,36 +77,37 @@ class AnalysisListItem:
         else:
             summary = self.summary
 
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "id": id,
-                "name": name,
-                "params": params,
-                "job": job,
-                "created_at": created_at,
-                "demonstrations": demonstrations,
-                "summary": summary,
-            }
-        )
+        field_dict.update({
+            "id": id,
+            "name": name,
+            "params": params,
+            "job": job,
+            "created_at": created_at,
+            "demonstrations": demonstrations,
+            "summary": summary,
+        })
 
         return field_dict
 
+
+
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.analysis_list_item_params import AnalysisListItemParams  # noqa: PLC0415
-        from ..models.analysis_list_item_summary_type_0 import (
-            AnalysisListItemSummaryType0,  # noqa: PLC0415
-        )
-        from ..models.job_out import JobOut  # noqa: PLC0415
-
+        from ..models.analysis_list_item_params import AnalysisListItemParams # noqa: PLC0415
+        from ..models.analysis_list_item_summary_type_0 import AnalysisListItemSummaryType0 # noqa: PLC0415
+        from ..models.job_out import JobOut # noqa: PLC0415
         d = dict(src_dict)
         id = d.pop("id")
 
         name = d.pop("name")
 
         params = AnalysisListItemParams.from_dict(d.pop("params"))
+
+
+
 
         def _parse_job(data: object) -> JobOut | None:
             if data is None:
@@ -106,6 +117,8 @@ class AnalysisListItem:
                     raise TypeError()
                 job_type_0 = JobOut.from_dict(data)
 
+
+
                 return job_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
@@ -113,12 +126,14 @@ class AnalysisListItem:
 
         job = _parse_job(d.pop("job"))
 
+
         def _parse_created_at(data: object) -> None | str:
             if data is None:
                 return data
             return cast(None | str, data)
 
         created_at = _parse_created_at(d.pop("created_at"))
+
 
         demonstrations = d.pop("demonstrations")
 
@@ -130,12 +145,15 @@ class AnalysisListItem:
                     raise TypeError()
                 summary_type_0 = AnalysisListItemSummaryType0.from_dict(data)
 
+
+
                 return summary_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             return cast(AnalysisListItemSummaryType0 | None, data)
 
         summary = _parse_summary(d.pop("summary"))
+
 
         analysis_list_item = cls(
             id=id,
@@ -146,6 +164,7 @@ class AnalysisListItem:
             demonstrations=demonstrations,
             summary=summary,
         )
+
 
         analysis_list_item.additional_properties = d
         return analysis_list_item

@@ -1,40 +1,61 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+from typing import cast
+
 if TYPE_CHECKING:
-    from ..models.radius_summary import RadiusSummary
+  from ..models.radius_summary import RadiusSummary
+
+
+
 
 
 T = TypeVar("T", bound="AnalysisListItemSummaryType0")
 
 
+
 @_attrs_define
 class AnalysisListItemSummaryType0:
+    
+
     additional_properties: dict[str, RadiusSummary] = _attrs_field(init=False, factory=dict)
 
-    def to_dict(self) -> dict[str, Any]:
 
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.radius_summary import RadiusSummary # noqa: PLC0415
+        
         field_dict: dict[str, Any] = {}
         for prop_name, prop in self.additional_properties.items():
             field_dict[prop_name] = prop.to_dict()
 
+
         return field_dict
+
+
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.radius_summary import RadiusSummary  # noqa: PLC0415
-
+        from ..models.radius_summary import RadiusSummary # noqa: PLC0415
         d = dict(src_dict)
-        analysis_list_item_summary_type_0 = cls()
+        analysis_list_item_summary_type_0 = cls(
+        )
+
 
         additional_properties = {}
         for prop_name, prop_dict in d.items():
             additional_property = RadiusSummary.from_dict(prop_dict)
+
+
 
             additional_properties[prop_name] = additional_property
 

@@ -1,32 +1,40 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar, cast
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+from typing import cast
+
 if TYPE_CHECKING:
-    from ..models.analysis_out_params import AnalysisOutParams
-    from ..models.analysis_out_result_type_0 import AnalysisOutResultType0
-    from ..models.job_out import JobOut
+  from ..models.analysis_out_params import AnalysisOutParams
+  from ..models.analysis_out_result_type_0 import AnalysisOutResultType0
+  from ..models.job_out import JobOut
+
+
+
 
 
 T = TypeVar("T", bound="AnalysisOut")
 
 
+
 @_attrs_define
 class AnalysisOut:
-    """An analysis with its result: per radius (``"2"``) the counts, beacons, coefficients and R^2.
+    """ An analysis with its result: per radius (``"2"``) the counts, beacons, coefficients and R^2.
 
-    Attributes:
-        id (str):
-        name (str):
-        params (AnalysisOutParams):
-        job (JobOut | None):
-        created_at (None | str):
-        result (AnalysisOutResultType0 | None):
-    """
+        Attributes:
+            id (str):
+            name (str):
+            params (AnalysisOutParams):
+            job (JobOut | None):
+            created_at (None | str):
+            result (AnalysisOutResultType0 | None):
+     """
 
     id: str
     name: str
@@ -36,10 +44,14 @@ class AnalysisOut:
     result: AnalysisOutResultType0 | None
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
-    def to_dict(self) -> dict[str, Any]:
-        from ..models.analysis_out_result_type_0 import AnalysisOutResultType0  # noqa: PLC0415
-        from ..models.job_out import JobOut  # noqa: PLC0415
 
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.analysis_out_params import AnalysisOutParams # noqa: PLC0415
+        from ..models.analysis_out_result_type_0 import AnalysisOutResultType0 # noqa: PLC0415
+        from ..models.job_out import JobOut # noqa: PLC0415
         id = self.id
 
         name = self.name
@@ -61,33 +73,36 @@ class AnalysisOut:
         else:
             result = self.result
 
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "id": id,
-                "name": name,
-                "params": params,
-                "job": job,
-                "created_at": created_at,
-                "result": result,
-            }
-        )
+        field_dict.update({
+            "id": id,
+            "name": name,
+            "params": params,
+            "job": job,
+            "created_at": created_at,
+            "result": result,
+        })
 
         return field_dict
 
+
+
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.analysis_out_params import AnalysisOutParams  # noqa: PLC0415
-        from ..models.analysis_out_result_type_0 import AnalysisOutResultType0  # noqa: PLC0415
-        from ..models.job_out import JobOut  # noqa: PLC0415
-
+        from ..models.analysis_out_params import AnalysisOutParams # noqa: PLC0415
+        from ..models.analysis_out_result_type_0 import AnalysisOutResultType0 # noqa: PLC0415
+        from ..models.job_out import JobOut # noqa: PLC0415
         d = dict(src_dict)
         id = d.pop("id")
 
         name = d.pop("name")
 
         params = AnalysisOutParams.from_dict(d.pop("params"))
+
+
+
 
         def _parse_job(data: object) -> JobOut | None:
             if data is None:
@@ -97,6 +112,8 @@ class AnalysisOut:
                     raise TypeError()
                 job_type_0 = JobOut.from_dict(data)
 
+
+
                 return job_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
@@ -104,12 +121,14 @@ class AnalysisOut:
 
         job = _parse_job(d.pop("job"))
 
+
         def _parse_created_at(data: object) -> None | str:
             if data is None:
                 return data
             return cast(None | str, data)
 
         created_at = _parse_created_at(d.pop("created_at"))
+
 
         def _parse_result(data: object) -> AnalysisOutResultType0 | None:
             if data is None:
@@ -119,12 +138,15 @@ class AnalysisOut:
                     raise TypeError()
                 result_type_0 = AnalysisOutResultType0.from_dict(data)
 
+
+
                 return result_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             return cast(AnalysisOutResultType0 | None, data)
 
         result = _parse_result(d.pop("result"))
+
 
         analysis_out = cls(
             id=id,
@@ -134,6 +156,7 @@ class AnalysisOut:
             created_at=created_at,
             result=result,
         )
+
 
         analysis_out.additional_properties = d
         return analysis_out

@@ -1,33 +1,43 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, TypeVar, cast
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+from typing import cast
+
+
+
+
+
+
 T = TypeVar("T", bound="ConditionSummary")
+
 
 
 @_attrs_define
 class ConditionSummary:
-    """
-    Attributes:
-        name (str):
-        kind (str):
-        demos (int | None):
-        radius (float | int | None):
-        runs (int):
-        episodes (int):
-        first (float | int | None):
-        last (float | int | None):
-        total_return (float | int | None):
-        settle_episode (int | None):
-        greedy_optimal (int):
-        better (int):
-        worse (int):
-        has_initial_value (bool):
-    """
+    """ 
+        Attributes:
+            name (str):
+            kind (str):
+            demos (int | None):
+            radius (float | int | None):
+            runs (int):
+            episodes (int):
+            first (float | int | None):
+            last (float | int | None):
+            total_return (float | int | None):
+            settle_episode (int | None):
+            greedy_optimal (int):
+            better (int):
+            worse (int):
+            has_initial_value (bool):
+     """
 
     name: str
     kind: str
@@ -44,6 +54,10 @@ class ConditionSummary:
     worse: int
     has_initial_value: bool
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+
+
+
 
     def to_dict(self) -> dict[str, Any]:
         name = self.name
@@ -80,28 +94,29 @@ class ConditionSummary:
 
         has_initial_value = self.has_initial_value
 
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "name": name,
-                "kind": kind,
-                "demos": demos,
-                "radius": radius,
-                "runs": runs,
-                "episodes": episodes,
-                "first": first,
-                "last": last,
-                "total_return": total_return,
-                "settle_episode": settle_episode,
-                "greedy_optimal": greedy_optimal,
-                "better": better,
-                "worse": worse,
-                "has_initial_value": has_initial_value,
-            }
-        )
+        field_dict.update({
+            "name": name,
+            "kind": kind,
+            "demos": demos,
+            "radius": radius,
+            "runs": runs,
+            "episodes": episodes,
+            "first": first,
+            "last": last,
+            "total_return": total_return,
+            "settle_episode": settle_episode,
+            "greedy_optimal": greedy_optimal,
+            "better": better,
+            "worse": worse,
+            "has_initial_value": has_initial_value,
+        })
 
         return field_dict
+
+
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
@@ -117,12 +132,14 @@ class ConditionSummary:
 
         demos = _parse_demos(d.pop("demos"))
 
+
         def _parse_radius(data: object) -> float | int | None:
             if data is None:
                 return data
             return cast(float | int | None, data)
 
         radius = _parse_radius(d.pop("radius"))
+
 
         runs = d.pop("runs")
 
@@ -135,12 +152,14 @@ class ConditionSummary:
 
         first = _parse_first(d.pop("first"))
 
+
         def _parse_last(data: object) -> float | int | None:
             if data is None:
                 return data
             return cast(float | int | None, data)
 
         last = _parse_last(d.pop("last"))
+
 
         def _parse_total_return(data: object) -> float | int | None:
             if data is None:
@@ -149,12 +168,14 @@ class ConditionSummary:
 
         total_return = _parse_total_return(d.pop("total_return"))
 
+
         def _parse_settle_episode(data: object) -> int | None:
             if data is None:
                 return data
             return cast(int | None, data)
 
         settle_episode = _parse_settle_episode(d.pop("settle_episode"))
+
 
         greedy_optimal = d.pop("greedy_optimal")
 
@@ -180,6 +201,7 @@ class ConditionSummary:
             worse=worse,
             has_initial_value=has_initial_value,
         )
+
 
         condition_summary.additional_properties = d
         return condition_summary

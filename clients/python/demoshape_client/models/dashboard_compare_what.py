@@ -1,6 +1,5 @@
 from enum import StrEnum
 
-
 class DashboardCompareWhat(StrEnum):
     RETURN = "return"
     STEPS = "steps"

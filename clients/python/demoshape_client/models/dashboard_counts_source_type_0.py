@@ -1,6 +1,5 @@
 from enum import StrEnum
 
-
 class DashboardCountsSourceType0(StrEnum):
     BOT = "bot"
     HUMAN = "human"

@@ -1,6 +1,5 @@
 from enum import StrEnum
 
-
 class DashboardRunCurvesWhat(StrEnum):
     RETURN = "return"
     STEPS = "steps"

@@ -1,6 +1,5 @@
 from enum import StrEnum
 
-
 class DashboardRunValuesWhich(StrEnum):
     INITIAL_VALUE = "initial_value"
     STATE_VALUE = "state_value"

@@ -1,6 +1,5 @@
 from enum import StrEnum
 
-
 class DashboardSuccessOverTimeSourceType0(StrEnum):
     BOT = "bot"
     HUMAN = "human"

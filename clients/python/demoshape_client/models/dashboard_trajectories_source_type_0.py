@@ -1,6 +1,5 @@
 from enum import StrEnum
 
-
 class DashboardTrajectoriesSourceType0(StrEnum):
     BOT = "bot"
     HUMAN = "human"

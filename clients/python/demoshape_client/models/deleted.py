@@ -1,36 +1,50 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, TypeVar
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+
+
+
+
+
+
 T = TypeVar("T", bound="Deleted")
+
 
 
 @_attrs_define
 class Deleted:
-    """
-    Attributes:
-        deleted (str): the episode id
-    """
+    """ 
+        Attributes:
+            deleted (str): the episode id
+     """
 
     deleted: str
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
+
+
+
+
     def to_dict(self) -> dict[str, Any]:
         deleted = self.deleted
 
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "deleted": deleted,
-            }
-        )
+        field_dict.update({
+            "deleted": deleted,
+        })
 
         return field_dict
+
+
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
@@ -40,6 +54,7 @@ class Deleted:
         deleted = cls(
             deleted=deleted,
         )
+
 
         deleted.additional_properties = d
         return deleted

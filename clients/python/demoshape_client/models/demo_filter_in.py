@@ -1,29 +1,38 @@
 from __future__ import annotations
 
-import datetime
 from collections.abc import Mapping
-from typing import Any, TypeVar, cast
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
 from ..models.demo_filter_in_source_type_0 import DemoFilterInSourceType0
 from ..types import UNSET, Unset
+from typing import cast
+import datetime
+
+
+
+
+
 
 T = TypeVar("T", bound="DemoFilterIn")
 
 
+
 @_attrs_define
 class DemoFilterIn:
-    """
-    Attributes:
-        player (None | str | Unset):
-        source (DemoFilterInSourceType0 | None | Unset):
-        success (bool | None | Unset): analyses count successful episodes: the default Default: True.
-        since (datetime.datetime | None | Unset):
-        until (datetime.datetime | None | Unset):
-        min_length (int | None | Unset):
-    """
+    """ 
+        Attributes:
+            player (None | str | Unset):
+            source (DemoFilterInSourceType0 | None | Unset):
+            success (bool | None | Unset): analyses count successful episodes: the default Default: True.
+            since (datetime.datetime | None | Unset):
+            until (datetime.datetime | None | Unset):
+            min_length (int | None | Unset):
+     """
 
     player: None | str | Unset = UNSET
     source: DemoFilterInSourceType0 | None | Unset = UNSET
@@ -32,6 +41,10 @@ class DemoFilterIn:
     until: datetime.datetime | None | Unset = UNSET
     min_length: int | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+
+
+
 
     def to_dict(self) -> dict[str, Any]:
         player: None | str | Unset
@@ -76,9 +89,11 @@ class DemoFilterIn:
         else:
             min_length = self.min_length
 
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update({})
+        field_dict.update({
+        })
         if player is not UNSET:
             field_dict["player"] = player
         if source is not UNSET:
@@ -94,10 +109,11 @@ class DemoFilterIn:
 
         return field_dict
 
+
+
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
-
         def _parse_player(data: object) -> None | str | Unset:
             if data is None:
                 return data
@@ -106,6 +122,7 @@ class DemoFilterIn:
             return cast(None | str | Unset, data)
 
         player = _parse_player(d.pop("player", UNSET))
+
 
         def _parse_source(data: object) -> DemoFilterInSourceType0 | None | Unset:
             if data is None:
@@ -117,12 +134,15 @@ class DemoFilterIn:
                     raise TypeError()
                 source_type_0 = DemoFilterInSourceType0(data)
 
+
+
                 return source_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             return cast(DemoFilterInSourceType0 | None | Unset, data)
 
         source = _parse_source(d.pop("source", UNSET))
+
 
         def _parse_success(data: object) -> bool | None | Unset:
             if data is None:
@@ -132,6 +152,7 @@ class DemoFilterIn:
             return cast(bool | None | Unset, data)
 
         success = _parse_success(d.pop("success", UNSET))
+
 
         def _parse_since(data: object) -> datetime.datetime | None | Unset:
             if data is None:
@@ -143,12 +164,15 @@ class DemoFilterIn:
                     raise TypeError()
                 since_type_0 = datetime.datetime.fromisoformat(data)
 
+
+
                 return since_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             return cast(datetime.datetime | None | Unset, data)
 
         since = _parse_since(d.pop("since", UNSET))
+
 
         def _parse_until(data: object) -> datetime.datetime | None | Unset:
             if data is None:
@@ -160,12 +184,15 @@ class DemoFilterIn:
                     raise TypeError()
                 until_type_0 = datetime.datetime.fromisoformat(data)
 
+
+
                 return until_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             return cast(datetime.datetime | None | Unset, data)
 
         until = _parse_until(d.pop("until", UNSET))
+
 
         def _parse_min_length(data: object) -> int | None | Unset:
             if data is None:
@@ -176,6 +203,7 @@ class DemoFilterIn:
 
         min_length = _parse_min_length(d.pop("min_length", UNSET))
 
+
         demo_filter_in = cls(
             player=player,
             source=source,
@@ -184,6 +212,7 @@ class DemoFilterIn:
             until=until,
             min_length=min_length,
         )
+
 
         demo_filter_in.additional_properties = d
         return demo_filter_in

@@ -1,6 +1,5 @@
 from enum import StrEnum
 
-
 class DemoFilterInSourceType0(StrEnum):
     BOT = "bot"
     HUMAN = "human"

@@ -1,41 +1,48 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar, cast
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
 from ..models.demonstration_out_source import DemonstrationOutSource
+from typing import cast
 
 if TYPE_CHECKING:
-    from ..models.demonstration_out_physics import DemonstrationOutPhysics
-    from ..models.demonstration_out_trajectory import DemonstrationOutTrajectory
+  from ..models.demonstration_out_physics import DemonstrationOutPhysics
+  from ..models.demonstration_out_trajectory import DemonstrationOutTrajectory
+
+
+
 
 
 T = TypeVar("T", bound="DemonstrationOut")
 
 
+
 @_attrs_define
 class DemonstrationOut:
-    """One episode with its game's seed and physics and its per-tick arrays (``docs/formats.md``).
+    """ One episode with its game's seed and physics and its per-tick arrays (``docs/formats.md``).
 
-    Attributes:
-        episode_id (str): <game_id>:<index>
-        game_id (str):
-        episode_index (int):
-        player (str):
-        source (DemonstrationOutSource):
-        success (bool):
-        complete (bool):
-        length (int):
-        start_tick (int):
-        window_middle (float):
-        created_at (None | str): ISO 8601
-        seed (int):
-        physics (DemonstrationOutPhysics):
-        trajectory (DemonstrationOutTrajectory):
-    """
+        Attributes:
+            episode_id (str): <game_id>:<index>
+            game_id (str):
+            episode_index (int):
+            player (str):
+            source (DemonstrationOutSource):
+            success (bool):
+            complete (bool):
+            length (int):
+            start_tick (int):
+            window_middle (float):
+            created_at (None | str): ISO 8601
+            seed (int):
+            physics (DemonstrationOutPhysics):
+            trajectory (DemonstrationOutTrajectory):
+     """
 
     episode_id: str
     game_id: str
@@ -53,7 +60,13 @@ class DemonstrationOut:
     trajectory: DemonstrationOutTrajectory
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
+
+
+
+
     def to_dict(self) -> dict[str, Any]:
+        from ..models.demonstration_out_physics import DemonstrationOutPhysics # noqa: PLC0415
+        from ..models.demonstration_out_trajectory import DemonstrationOutTrajectory # noqa: PLC0415
         episode_id = self.episode_id
 
         game_id = self.game_id
@@ -83,34 +96,34 @@ class DemonstrationOut:
 
         trajectory = self.trajectory.to_dict()
 
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "episode_id": episode_id,
-                "game_id": game_id,
-                "episode_index": episode_index,
-                "player": player,
-                "source": source,
-                "success": success,
-                "complete": complete,
-                "length": length,
-                "start_tick": start_tick,
-                "window_middle": window_middle,
-                "created_at": created_at,
-                "seed": seed,
-                "physics": physics,
-                "trajectory": trajectory,
-            }
-        )
+        field_dict.update({
+            "episode_id": episode_id,
+            "game_id": game_id,
+            "episode_index": episode_index,
+            "player": player,
+            "source": source,
+            "success": success,
+            "complete": complete,
+            "length": length,
+            "start_tick": start_tick,
+            "window_middle": window_middle,
+            "created_at": created_at,
+            "seed": seed,
+            "physics": physics,
+            "trajectory": trajectory,
+        })
 
         return field_dict
 
+
+
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.demonstration_out_physics import DemonstrationOutPhysics  # noqa: PLC0415
-        from ..models.demonstration_out_trajectory import DemonstrationOutTrajectory  # noqa: PLC0415
-
+        from ..models.demonstration_out_physics import DemonstrationOutPhysics # noqa: PLC0415
+        from ..models.demonstration_out_trajectory import DemonstrationOutTrajectory # noqa: PLC0415
         d = dict(src_dict)
         episode_id = d.pop("episode_id")
 
@@ -121,6 +134,9 @@ class DemonstrationOut:
         player = d.pop("player")
 
         source = DemonstrationOutSource(d.pop("source"))
+
+
+
 
         success = d.pop("success")
 
@@ -139,11 +155,18 @@ class DemonstrationOut:
 
         created_at = _parse_created_at(d.pop("created_at"))
 
+
         seed = d.pop("seed")
 
         physics = DemonstrationOutPhysics.from_dict(d.pop("physics"))
 
+
+
+
         trajectory = DemonstrationOutTrajectory.from_dict(d.pop("trajectory"))
+
+
+
 
         demonstration_out = cls(
             episode_id=episode_id,
@@ -161,6 +184,7 @@ class DemonstrationOut:
             physics=physics,
             trajectory=trajectory,
         )
+
 
         demonstration_out.additional_properties = d
         return demonstration_out

@@ -1,34 +1,55 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, TypeVar, cast
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+from typing import cast
+
+
+
+
+
+
 T = TypeVar("T", bound="DemonstrationOutPhysics")
+
 
 
 @_attrs_define
 class DemonstrationOutPhysics:
+    
+
     additional_properties: dict[str, float | int] = _attrs_field(init=False, factory=dict)
 
-    def to_dict(self) -> dict[str, Any]:
 
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        
         field_dict: dict[str, Any] = {}
         for prop_name, prop in self.additional_properties.items():
+            
             field_dict[prop_name] = prop
 
+
         return field_dict
+
+
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
-        demonstration_out_physics = cls()
+        demonstration_out_physics = cls(
+        )
+
 
         additional_properties = {}
         for prop_name, prop_dict in d.items():
-
             def _parse_additional_property(data: object) -> float | int:
                 return cast(float | int, data)
 

@@ -1,6 +1,5 @@
 from enum import StrEnum
 
-
 class DemonstrationOutSource(StrEnum):
     BOT = "bot"
     HUMAN = "human"

@@ -1,20 +1,36 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, TypeVar, cast
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+from typing import cast
+
+
+
+
+
+
 T = TypeVar("T", bound="DemonstrationOutTrajectory")
+
 
 
 @_attrs_define
 class DemonstrationOutTrajectory:
+    
+
     additional_properties: dict[str, list[float | int]] = _attrs_field(init=False, factory=dict)
 
-    def to_dict(self) -> dict[str, Any]:
 
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        
         field_dict: dict[str, Any] = {}
         for prop_name, prop in self.additional_properties.items():
             field_dict[prop_name] = []
@@ -23,19 +39,25 @@ class DemonstrationOutTrajectory:
                 additional_property_item = additional_property_item_data
                 field_dict[prop_name].append(additional_property_item)
 
+
+
+
         return field_dict
+
+
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
-        demonstration_out_trajectory = cls()
+        demonstration_out_trajectory = cls(
+        )
+
 
         additional_properties = {}
         for prop_name, prop_dict in d.items():
             additional_property = []
             _additional_property = prop_dict
-            for additional_property_item_data in _additional_property:
-
+            for additional_property_item_data in (_additional_property):
                 def _parse_additional_property_item(data: object) -> float | int:
                     return cast(float | int, data)
 

@@ -1,27 +1,35 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+from typing import cast
+
 if TYPE_CHECKING:
-    from ..models.demonstration_summary import DemonstrationSummary
+  from ..models.demonstration_summary import DemonstrationSummary
+
+
+
 
 
 T = TypeVar("T", bound="DemonstrationPage")
 
 
+
 @_attrs_define
 class DemonstrationPage:
-    """
-    Attributes:
-        total (int): episodes matching the filters
-        limit (int):
-        offset (int):
-        items (list[DemonstrationSummary]):
-    """
+    """ 
+        Attributes:
+            total (int): episodes matching the filters
+            limit (int):
+            offset (int):
+            items (list[DemonstrationSummary]):
+     """
 
     total: int
     limit: int
@@ -29,7 +37,12 @@ class DemonstrationPage:
     items: list[DemonstrationSummary]
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
+
+
+
+
     def to_dict(self) -> dict[str, Any]:
+        from ..models.demonstration_summary import DemonstrationSummary # noqa: PLC0415
         total = self.total
 
         limit = self.limit
@@ -41,23 +54,25 @@ class DemonstrationPage:
             items_item = items_item_data.to_dict()
             items.append(items_item)
 
+
+
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "total": total,
-                "limit": limit,
-                "offset": offset,
-                "items": items,
-            }
-        )
+        field_dict.update({
+            "total": total,
+            "limit": limit,
+            "offset": offset,
+            "items": items,
+        })
 
         return field_dict
 
+
+
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.demonstration_summary import DemonstrationSummary  # noqa: PLC0415
-
+        from ..models.demonstration_summary import DemonstrationSummary # noqa: PLC0415
         d = dict(src_dict)
         total = d.pop("total")
 
@@ -67,10 +82,13 @@ class DemonstrationPage:
 
         items = []
         _items = d.pop("items")
-        for items_item_data in _items:
+        for items_item_data in (_items):
             items_item = DemonstrationSummary.from_dict(items_item_data)
 
+
+
             items.append(items_item)
+
 
         demonstration_page = cls(
             total=total,
@@ -78,6 +96,7 @@ class DemonstrationPage:
             offset=offset,
             items=items,
         )
+
 
         demonstration_page.additional_properties = d
         return demonstration_page

@@ -1,33 +1,42 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, TypeVar, cast
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
 from ..models.demonstration_summary_source import DemonstrationSummarySource
+from typing import cast
+
+
+
+
+
 
 T = TypeVar("T", bound="DemonstrationSummary")
 
 
+
 @_attrs_define
 class DemonstrationSummary:
-    """A stored episode without its trajectory.
+    """ A stored episode without its trajectory.
 
-    Attributes:
-        episode_id (str): <game_id>:<index>
-        game_id (str):
-        episode_index (int):
-        player (str):
-        source (DemonstrationSummarySource):
-        success (bool):
-        complete (bool):
-        length (int):
-        start_tick (int):
-        window_middle (float):
-        created_at (None | str): ISO 8601
-    """
+        Attributes:
+            episode_id (str): <game_id>:<index>
+            game_id (str):
+            episode_index (int):
+            player (str):
+            source (DemonstrationSummarySource):
+            success (bool):
+            complete (bool):
+            length (int):
+            start_tick (int):
+            window_middle (float):
+            created_at (None | str): ISO 8601
+     """
 
     episode_id: str
     game_id: str
@@ -41,6 +50,10 @@ class DemonstrationSummary:
     window_middle: float
     created_at: None | str
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+
+
+
 
     def to_dict(self) -> dict[str, Any]:
         episode_id = self.episode_id
@@ -66,25 +79,26 @@ class DemonstrationSummary:
         created_at: None | str
         created_at = self.created_at
 
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "episode_id": episode_id,
-                "game_id": game_id,
-                "episode_index": episode_index,
-                "player": player,
-                "source": source,
-                "success": success,
-                "complete": complete,
-                "length": length,
-                "start_tick": start_tick,
-                "window_middle": window_middle,
-                "created_at": created_at,
-            }
-        )
+        field_dict.update({
+            "episode_id": episode_id,
+            "game_id": game_id,
+            "episode_index": episode_index,
+            "player": player,
+            "source": source,
+            "success": success,
+            "complete": complete,
+            "length": length,
+            "start_tick": start_tick,
+            "window_middle": window_middle,
+            "created_at": created_at,
+        })
 
         return field_dict
+
+
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
@@ -98,6 +112,9 @@ class DemonstrationSummary:
         player = d.pop("player")
 
         source = DemonstrationSummarySource(d.pop("source"))
+
+
+
 
         success = d.pop("success")
 
@@ -116,6 +133,7 @@ class DemonstrationSummary:
 
         created_at = _parse_created_at(d.pop("created_at"))
 
+
         demonstration_summary = cls(
             episode_id=episode_id,
             game_id=game_id,
@@ -129,6 +147,7 @@ class DemonstrationSummary:
             window_middle=window_middle,
             created_at=created_at,
         )
+
 
         demonstration_summary.additional_properties = d
         return demonstration_summary

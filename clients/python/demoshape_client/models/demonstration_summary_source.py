@@ -1,6 +1,5 @@
 from enum import StrEnum
 
-
 class DemonstrationSummarySource(StrEnum):
     BOT = "bot"
     HUMAN = "human"

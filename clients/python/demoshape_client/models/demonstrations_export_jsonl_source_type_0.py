@@ -1,6 +1,5 @@
 from enum import StrEnum
 
-
 class DemonstrationsExportJsonlSourceType0(StrEnum):
     BOT = "bot"
     HUMAN = "human"

@@ -1,52 +1,69 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+from typing import cast
+
 if TYPE_CHECKING:
-    from ..models.error_detail import ErrorDetail
+  from ..models.error_detail import ErrorDetail
+
+
+
 
 
 T = TypeVar("T", bound="ErrorOut")
 
 
+
 @_attrs_define
 class ErrorOut:
-    """The body of every error response.
+    """ The body of every error response.
 
-    Attributes:
-        error (ErrorDetail):
-    """
+        Attributes:
+            error (ErrorDetail):
+     """
 
     error: ErrorDetail
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
+
+
+
+
     def to_dict(self) -> dict[str, Any]:
+        from ..models.error_detail import ErrorDetail # noqa: PLC0415
         error = self.error.to_dict()
+
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "error": error,
-            }
-        )
+        field_dict.update({
+            "error": error,
+        })
 
         return field_dict
 
+
+
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.error_detail import ErrorDetail  # noqa: PLC0415
-
+        from ..models.error_detail import ErrorDetail # noqa: PLC0415
         d = dict(src_dict)
         error = ErrorDetail.from_dict(d.pop("error"))
+
+
+
 
         error_out = cls(
             error=error,
         )
+
 
         error_out.additional_properties = d
         return error_out

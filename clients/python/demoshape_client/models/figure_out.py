@@ -1,71 +1,94 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+from typing import cast
+
 if TYPE_CHECKING:
-    from ..models.figure_out_data_item import FigureOutDataItem
-    from ..models.figure_out_layout import FigureOutLayout
+  from ..models.figure_out_data_item import FigureOutDataItem
+  from ..models.figure_out_layout import FigureOutLayout
+
+
+
 
 
 T = TypeVar("T", bound="FigureOut")
 
 
+
 @_attrs_define
 class FigureOut:
-    """A Plotly figure for ``Plotly.react``: traces with their columns as plain lists, and the layout (whose
+    """ A Plotly figure for ``Plotly.react``: traces with their columns as plain lists, and the layout (whose
     ``meta`` holds what the page shows beside it).
 
         Attributes:
             data (list[FigureOutDataItem]):
             layout (FigureOutLayout):
-    """
+     """
 
     data: list[FigureOutDataItem]
     layout: FigureOutLayout
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
+
+
+
+
     def to_dict(self) -> dict[str, Any]:
+        from ..models.figure_out_data_item import FigureOutDataItem # noqa: PLC0415
+        from ..models.figure_out_layout import FigureOutLayout # noqa: PLC0415
         data = []
         for data_item_data in self.data:
             data_item = data_item_data.to_dict()
             data.append(data_item)
 
+
+
         layout = self.layout.to_dict()
+
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "data": data,
-                "layout": layout,
-            }
-        )
+        field_dict.update({
+            "data": data,
+            "layout": layout,
+        })
 
         return field_dict
 
+
+
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.figure_out_data_item import FigureOutDataItem  # noqa: PLC0415
-        from ..models.figure_out_layout import FigureOutLayout  # noqa: PLC0415
-
+        from ..models.figure_out_data_item import FigureOutDataItem # noqa: PLC0415
+        from ..models.figure_out_layout import FigureOutLayout # noqa: PLC0415
         d = dict(src_dict)
         data = []
         _data = d.pop("data")
-        for data_item_data in _data:
+        for data_item_data in (_data):
             data_item = FigureOutDataItem.from_dict(data_item_data)
+
+
 
             data.append(data_item)
 
+
         layout = FigureOutLayout.from_dict(d.pop("layout"))
+
+
+
 
         figure_out = cls(
             data=data,
             layout=layout,
         )
+
 
         figure_out.additional_properties = d
         return figure_out

@@ -1,38 +1,45 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar, cast
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
 from ..models.game_out_source import GameOutSource
+from typing import cast
 
 if TYPE_CHECKING:
-    from ..models.game_out_physics import GameOutPhysics
+  from ..models.game_out_physics import GameOutPhysics
+
+
+
 
 
 T = TypeVar("T", bound="GameOut")
 
 
+
 @_attrs_define
 class GameOut:
-    """A game's seed, physics, input log and how it ended.
+    """ A game's seed, physics, input log and how it ended.
 
-    Attributes:
-        game_id (str):
-        session_id (None | str):
-        source (GameOutSource):
-        seed (int):
-        physics (GameOutPhysics):
-        flap_ticks (list[int]):
-        n_ticks (int):
-        status (str):
-        end_reason (None | str):
-        episodes (int):
-        started_at (None | str): ISO 8601
-        ended_at (None | str): ISO 8601
-    """
+        Attributes:
+            game_id (str):
+            session_id (None | str):
+            source (GameOutSource):
+            seed (int):
+            physics (GameOutPhysics):
+            flap_ticks (list[int]):
+            n_ticks (int):
+            status (str):
+            end_reason (None | str):
+            episodes (int):
+            started_at (None | str): ISO 8601
+            ended_at (None | str): ISO 8601
+     """
 
     game_id: str
     session_id: None | str
@@ -48,7 +55,12 @@ class GameOut:
     ended_at: None | str
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
+
+
+
+
     def to_dict(self) -> dict[str, Any]:
+        from ..models.game_out_physics import GameOutPhysics # noqa: PLC0415
         game_id = self.game_id
 
         session_id: None | str
@@ -61,6 +73,8 @@ class GameOut:
         physics = self.physics.to_dict()
 
         flap_ticks = self.flap_ticks
+
+
 
         n_ticks = self.n_ticks
 
@@ -77,31 +91,31 @@ class GameOut:
         ended_at: None | str
         ended_at = self.ended_at
 
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "game_id": game_id,
-                "session_id": session_id,
-                "source": source,
-                "seed": seed,
-                "physics": physics,
-                "flap_ticks": flap_ticks,
-                "n_ticks": n_ticks,
-                "status": status,
-                "end_reason": end_reason,
-                "episodes": episodes,
-                "started_at": started_at,
-                "ended_at": ended_at,
-            }
-        )
+        field_dict.update({
+            "game_id": game_id,
+            "session_id": session_id,
+            "source": source,
+            "seed": seed,
+            "physics": physics,
+            "flap_ticks": flap_ticks,
+            "n_ticks": n_ticks,
+            "status": status,
+            "end_reason": end_reason,
+            "episodes": episodes,
+            "started_at": started_at,
+            "ended_at": ended_at,
+        })
 
         return field_dict
 
+
+
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.game_out_physics import GameOutPhysics  # noqa: PLC0415
-
+        from ..models.game_out_physics import GameOutPhysics # noqa: PLC0415
         d = dict(src_dict)
         game_id = d.pop("game_id")
 
@@ -112,13 +126,21 @@ class GameOut:
 
         session_id = _parse_session_id(d.pop("session_id"))
 
+
         source = GameOutSource(d.pop("source"))
+
+
+
 
         seed = d.pop("seed")
 
         physics = GameOutPhysics.from_dict(d.pop("physics"))
 
+
+
+
         flap_ticks = cast(list[int], d.pop("flap_ticks"))
+
 
         n_ticks = d.pop("n_ticks")
 
@@ -131,6 +153,7 @@ class GameOut:
 
         end_reason = _parse_end_reason(d.pop("end_reason"))
 
+
         episodes = d.pop("episodes")
 
         def _parse_started_at(data: object) -> None | str:
@@ -140,12 +163,14 @@ class GameOut:
 
         started_at = _parse_started_at(d.pop("started_at"))
 
+
         def _parse_ended_at(data: object) -> None | str:
             if data is None:
                 return data
             return cast(None | str, data)
 
         ended_at = _parse_ended_at(d.pop("ended_at"))
+
 
         game_out = cls(
             game_id=game_id,
@@ -161,6 +186,7 @@ class GameOut:
             started_at=started_at,
             ended_at=ended_at,
         )
+
 
         game_out.additional_properties = d
         return game_out

@@ -1,6 +1,5 @@
 from enum import StrEnum
 
-
 class GameOutSource(StrEnum):
     BOT = "bot"
     HUMAN = "human"

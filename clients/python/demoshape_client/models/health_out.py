@@ -1,42 +1,45 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import (
-    TYPE_CHECKING,
-    Any,
-    Literal,
-    TypeVar,
-    cast,
-)
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+from typing import cast
+from typing import Literal, cast
+
 if TYPE_CHECKING:
-    from ..models.tick_ms import TickMs
+  from ..models.tick_ms import TickMs
+
+
+
 
 
 T = TypeVar("T", bound="HealthOut")
 
 
+
 @_attrs_define
 class HealthOut:
-    """
-    Attributes:
-        status (Literal['ok']):
-        database (str): sqlite or postgresql
-        tick_rate (float):
-        live_games (int):
-        sockets (int):
-        ticks (int):
-        episodes_finished (int):
-        episodes_stored (int):
-        writes_pending (int):
-        writes_failed (int):
-        tick_ms (TickMs): The ticker's own work per tick (ms) over the last 10,000 ticks; null before the first tick.
-    """
+    """ 
+        Attributes:
+            status (Literal['ok']):
+            database (str): sqlite or postgresql
+            tick_rate (float):
+            live_games (int):
+            sockets (int):
+            ticks (int):
+            episodes_finished (int):
+            episodes_stored (int):
+            writes_pending (int):
+            writes_failed (int):
+            tick_ms (TickMs): The ticker's own work per tick (ms) over the last 10,000 ticks; null before the first tick.
+     """
 
-    status: Literal["ok"]
+    status: Literal['ok']
     database: str
     tick_rate: float
     live_games: int
@@ -49,7 +52,12 @@ class HealthOut:
     tick_ms: TickMs
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
+
+
+
+
     def to_dict(self) -> dict[str, Any]:
+        from ..models.tick_ms import TickMs # noqa: PLC0415
         status = self.status
 
         database = self.database
@@ -72,33 +80,33 @@ class HealthOut:
 
         tick_ms = self.tick_ms.to_dict()
 
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "status": status,
-                "database": database,
-                "tick_rate": tick_rate,
-                "live_games": live_games,
-                "sockets": sockets,
-                "ticks": ticks,
-                "episodes_finished": episodes_finished,
-                "episodes_stored": episodes_stored,
-                "writes_pending": writes_pending,
-                "writes_failed": writes_failed,
-                "tick_ms": tick_ms,
-            }
-        )
+        field_dict.update({
+            "status": status,
+            "database": database,
+            "tick_rate": tick_rate,
+            "live_games": live_games,
+            "sockets": sockets,
+            "ticks": ticks,
+            "episodes_finished": episodes_finished,
+            "episodes_stored": episodes_stored,
+            "writes_pending": writes_pending,
+            "writes_failed": writes_failed,
+            "tick_ms": tick_ms,
+        })
 
         return field_dict
 
+
+
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.tick_ms import TickMs  # noqa: PLC0415
-
+        from ..models.tick_ms import TickMs # noqa: PLC0415
         d = dict(src_dict)
-        status = cast(Literal["ok"], d.pop("status"))
-        if status != "ok":
+        status = cast(Literal['ok'] , d.pop("status"))
+        if status != 'ok':
             raise ValueError(f"status must match const 'ok', got '{status}'")
 
         database = d.pop("database")
@@ -121,6 +129,9 @@ class HealthOut:
 
         tick_ms = TickMs.from_dict(d.pop("tick_ms"))
 
+
+
+
         health_out = cls(
             status=status,
             database=database,
@@ -134,6 +145,7 @@ class HealthOut:
             writes_failed=writes_failed,
             tick_ms=tick_ms,
         )
+
 
         health_out.additional_properties = d
         return health_out

@@ -1,41 +1,55 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, TypeVar
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+
+
+
+
+
+
 T = TypeVar("T", bound="Imported")
+
 
 
 @_attrs_define
 class Imported:
-    """
-    Attributes:
-        imported (int): demonstrations stored
-        games (int):
-    """
+    """ 
+        Attributes:
+            imported (int): demonstrations stored
+            games (int):
+     """
 
     imported: int
     games: int
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+
+
+
 
     def to_dict(self) -> dict[str, Any]:
         imported = self.imported
 
         games = self.games
 
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "imported": imported,
-                "games": games,
-            }
-        )
+        field_dict.update({
+            "imported": imported,
+            "games": games,
+        })
 
         return field_dict
+
+
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
@@ -48,6 +62,7 @@ class Imported:
             imported=imported,
             games=games,
         )
+
 
         imported.additional_properties = d
         return imported

@@ -1,6 +1,5 @@
 from enum import StrEnum
 
-
 class JobKind(StrEnum):
     ANALYSIS = "analysis"
     RUN = "run"

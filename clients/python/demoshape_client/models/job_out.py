@@ -1,49 +1,56 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar, cast
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
 from ..models.job_kind import JobKind
 from ..models.job_status import JobStatus
 from ..types import UNSET, Unset
+from typing import cast
 
 if TYPE_CHECKING:
-    from ..models.job_out_links import JobOutLinks
-    from ..models.job_out_result import JobOutResult
+  from ..models.job_out_links import JobOutLinks
+  from ..models.job_out_result import JobOutResult
+
+
+
 
 
 T = TypeVar("T", bound="JobOut")
 
 
+
 @_attrs_define
 class JobOut:
-    """A job's status and progress. ``runs_*`` and ``episodes_*`` only for runs.
+    """ A job's status and progress. ``runs_*`` and ``episodes_*`` only for runs.
 
-    Attributes:
-        id (str):
-        kind (JobKind): ``jobs.kind``.
-        status (JobStatus): ``jobs.status``.
-        done (int):
-        total (int):
-        progress (float):
-        stage (None | str):
-        attempts (int):
-        eta_s (float | None):
-        error (None | str):
-        result (JobOutResult):
-        links (JobOutLinks):
-        created_at (None | str):
-        started_at (None | str):
-        finished_at (None | str):
-        idempotency_key (None | str):
-        runs_total (int | None | Unset): runs only: runs over all conditions
-        episodes_total (int | None | Unset): runs only: run-episodes over all conditions
-        runs_done (int | None | Unset): runs only
-        episodes_done (int | None | Unset): runs only
-    """
+        Attributes:
+            id (str):
+            kind (JobKind): ``jobs.kind``.
+            status (JobStatus): ``jobs.status``.
+            done (int):
+            total (int):
+            progress (float):
+            stage (None | str):
+            attempts (int):
+            eta_s (float | None):
+            error (None | str):
+            result (JobOutResult):
+            links (JobOutLinks):
+            created_at (None | str):
+            started_at (None | str):
+            finished_at (None | str):
+            idempotency_key (None | str):
+            runs_total (int | None | Unset): runs only: runs over all conditions
+            episodes_total (int | None | Unset): runs only: run-episodes over all conditions
+            runs_done (int | None | Unset): runs only
+            episodes_done (int | None | Unset): runs only
+     """
 
     id: str
     kind: JobKind
@@ -67,7 +74,13 @@ class JobOut:
     episodes_done: int | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
+
+
+
+
     def to_dict(self) -> dict[str, Any]:
+        from ..models.job_out_links import JobOutLinks # noqa: PLC0415
+        from ..models.job_out_result import JobOutResult # noqa: PLC0415
         id = self.id
 
         kind = self.kind.value
@@ -131,28 +144,27 @@ class JobOut:
         else:
             episodes_done = self.episodes_done
 
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "id": id,
-                "kind": kind,
-                "status": status,
-                "done": done,
-                "total": total,
-                "progress": progress,
-                "stage": stage,
-                "attempts": attempts,
-                "eta_s": eta_s,
-                "error": error,
-                "result": result,
-                "links": links,
-                "created_at": created_at,
-                "started_at": started_at,
-                "finished_at": finished_at,
-                "idempotency_key": idempotency_key,
-            }
-        )
+        field_dict.update({
+            "id": id,
+            "kind": kind,
+            "status": status,
+            "done": done,
+            "total": total,
+            "progress": progress,
+            "stage": stage,
+            "attempts": attempts,
+            "eta_s": eta_s,
+            "error": error,
+            "result": result,
+            "links": links,
+            "created_at": created_at,
+            "started_at": started_at,
+            "finished_at": finished_at,
+            "idempotency_key": idempotency_key,
+        })
         if runs_total is not UNSET:
             field_dict["runs_total"] = runs_total
         if episodes_total is not UNSET:
@@ -164,17 +176,24 @@ class JobOut:
 
         return field_dict
 
+
+
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.job_out_links import JobOutLinks  # noqa: PLC0415
-        from ..models.job_out_result import JobOutResult  # noqa: PLC0415
-
+        from ..models.job_out_links import JobOutLinks # noqa: PLC0415
+        from ..models.job_out_result import JobOutResult # noqa: PLC0415
         d = dict(src_dict)
         id = d.pop("id")
 
         kind = JobKind(d.pop("kind"))
 
+
+
+
         status = JobStatus(d.pop("status"))
+
+
+
 
         done = d.pop("done")
 
@@ -189,6 +208,7 @@ class JobOut:
 
         stage = _parse_stage(d.pop("stage"))
 
+
         attempts = d.pop("attempts")
 
         def _parse_eta_s(data: object) -> float | None:
@@ -198,6 +218,7 @@ class JobOut:
 
         eta_s = _parse_eta_s(d.pop("eta_s"))
 
+
         def _parse_error(data: object) -> None | str:
             if data is None:
                 return data
@@ -205,9 +226,16 @@ class JobOut:
 
         error = _parse_error(d.pop("error"))
 
+
         result = JobOutResult.from_dict(d.pop("result"))
 
+
+
+
         links = JobOutLinks.from_dict(d.pop("links"))
+
+
+
 
         def _parse_created_at(data: object) -> None | str:
             if data is None:
@@ -216,12 +244,14 @@ class JobOut:
 
         created_at = _parse_created_at(d.pop("created_at"))
 
+
         def _parse_started_at(data: object) -> None | str:
             if data is None:
                 return data
             return cast(None | str, data)
 
         started_at = _parse_started_at(d.pop("started_at"))
+
 
         def _parse_finished_at(data: object) -> None | str:
             if data is None:
@@ -230,12 +260,14 @@ class JobOut:
 
         finished_at = _parse_finished_at(d.pop("finished_at"))
 
+
         def _parse_idempotency_key(data: object) -> None | str:
             if data is None:
                 return data
             return cast(None | str, data)
 
         idempotency_key = _parse_idempotency_key(d.pop("idempotency_key"))
+
 
         def _parse_runs_total(data: object) -> int | None | Unset:
             if data is None:
@@ -246,6 +278,7 @@ class JobOut:
 
         runs_total = _parse_runs_total(d.pop("runs_total", UNSET))
 
+
         def _parse_episodes_total(data: object) -> int | None | Unset:
             if data is None:
                 return data
@@ -254,6 +287,7 @@ class JobOut:
             return cast(int | None | Unset, data)
 
         episodes_total = _parse_episodes_total(d.pop("episodes_total", UNSET))
+
 
         def _parse_runs_done(data: object) -> int | None | Unset:
             if data is None:
@@ -264,6 +298,7 @@ class JobOut:
 
         runs_done = _parse_runs_done(d.pop("runs_done", UNSET))
 
+
         def _parse_episodes_done(data: object) -> int | None | Unset:
             if data is None:
                 return data
@@ -272,6 +307,7 @@ class JobOut:
             return cast(int | None | Unset, data)
 
         episodes_done = _parse_episodes_done(d.pop("episodes_done", UNSET))
+
 
         job_out = cls(
             id=id,
@@ -295,6 +331,7 @@ class JobOut:
             runs_done=runs_done,
             episodes_done=episodes_done,
         )
+
 
         job_out.additional_properties = d
         return job_out

@@ -1,6 +1,5 @@
 from enum import StrEnum
 
-
 class JobStatus(StrEnum):
     CANCELLED = "cancelled"
     FAILED = "failed"

@@ -1,24 +1,34 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, TypeVar, cast
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+from typing import cast
+
+
+
+
+
+
 T = TypeVar("T", bound="MazeBrief")
+
 
 
 @_attrs_define
 class MazeBrief:
-    """
-    Attributes:
-        name (str):
-        rows (int):
-        cols (int):
-        optimal_return (float | int):
-        layout (list[str]):
-    """
+    """ 
+        Attributes:
+            name (str):
+            rows (int):
+            cols (int):
+            optimal_return (float | int):
+            layout (list[str]):
+     """
 
     name: str
     rows: int
@@ -26,6 +36,10 @@ class MazeBrief:
     optimal_return: float | int
     layout: list[str]
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+
+
+
 
     def to_dict(self) -> dict[str, Any]:
         name = self.name
@@ -39,19 +53,22 @@ class MazeBrief:
 
         layout = self.layout
 
+
+
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "name": name,
-                "rows": rows,
-                "cols": cols,
-                "optimal_return": optimal_return,
-                "layout": layout,
-            }
-        )
+        field_dict.update({
+            "name": name,
+            "rows": rows,
+            "cols": cols,
+            "optimal_return": optimal_return,
+            "layout": layout,
+        })
 
         return field_dict
+
+
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
@@ -67,7 +84,9 @@ class MazeBrief:
 
         optimal_return = _parse_optimal_return(d.pop("optimal_return"))
 
+
         layout = cast(list[str], d.pop("layout"))
+
 
         maze_brief = cls(
             name=name,
@@ -76,6 +95,7 @@ class MazeBrief:
             optimal_return=optimal_return,
             layout=layout,
         )
+
 
         maze_brief.additional_properties = d
         return maze_brief

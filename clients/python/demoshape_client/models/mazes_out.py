@@ -1,59 +1,78 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+from typing import cast
+
 if TYPE_CHECKING:
-    from ..models.shipped_maze import ShippedMaze
+  from ..models.shipped_maze import ShippedMaze
+
+
+
 
 
 T = TypeVar("T", bound="MazesOut")
 
 
+
 @_attrs_define
 class MazesOut:
-    """
-    Attributes:
-        items (list[ShippedMaze]):
-    """
+    """ 
+        Attributes:
+            items (list[ShippedMaze]):
+     """
 
     items: list[ShippedMaze]
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
+
+
+
+
     def to_dict(self) -> dict[str, Any]:
+        from ..models.shipped_maze import ShippedMaze # noqa: PLC0415
         items = []
         for items_item_data in self.items:
             items_item = items_item_data.to_dict()
             items.append(items_item)
 
+
+
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "items": items,
-            }
-        )
+        field_dict.update({
+            "items": items,
+        })
 
         return field_dict
 
+
+
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.shipped_maze import ShippedMaze  # noqa: PLC0415
-
+        from ..models.shipped_maze import ShippedMaze # noqa: PLC0415
         d = dict(src_dict)
         items = []
         _items = d.pop("items")
-        for items_item_data in _items:
+        for items_item_data in (_items):
             items_item = ShippedMaze.from_dict(items_item_data)
 
+
+
             items.append(items_item)
+
 
         mazes_out = cls(
             items=items,
         )
+
 
         mazes_out.additional_properties = d
         return mazes_out

@@ -1,31 +1,43 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, TypeVar
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
 from ..models.player_count_source import PlayerCountSource
+
+
+
+
+
 
 T = TypeVar("T", bound="PlayerCount")
 
 
+
 @_attrs_define
 class PlayerCount:
-    """
-    Attributes:
-        player (str):
-        source (PlayerCountSource):
-        episodes (int):
-        successful (int):
-    """
+    """ 
+        Attributes:
+            player (str):
+            source (PlayerCountSource):
+            episodes (int):
+            successful (int):
+     """
 
     player: str
     source: PlayerCountSource
     episodes: int
     successful: int
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+
+
+
 
     def to_dict(self) -> dict[str, Any]:
         player = self.player
@@ -36,18 +48,19 @@ class PlayerCount:
 
         successful = self.successful
 
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "player": player,
-                "source": source,
-                "episodes": episodes,
-                "successful": successful,
-            }
-        )
+        field_dict.update({
+            "player": player,
+            "source": source,
+            "episodes": episodes,
+            "successful": successful,
+        })
 
         return field_dict
+
+
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
@@ -55,6 +68,9 @@ class PlayerCount:
         player = d.pop("player")
 
         source = PlayerCountSource(d.pop("source"))
+
+
+
 
         episodes = d.pop("episodes")
 
@@ -66,6 +82,7 @@ class PlayerCount:
             episodes=episodes,
             successful=successful,
         )
+
 
         player_count.additional_properties = d
         return player_count

@@ -1,6 +1,5 @@
 from enum import StrEnum
 
-
 class PlayerCountSource(StrEnum):
     BOT = "bot"
     HUMAN = "human"

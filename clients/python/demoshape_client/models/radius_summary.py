@@ -1,51 +1,69 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, TypeVar, cast
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+from typing import cast
+
+
+
+
+
+
 T = TypeVar("T", bound="RadiusSummary")
+
 
 
 @_attrs_define
 class RadiusSummary:
-    """
-    Attributes:
-        coefficients (list[float]):
-        r2 (float):
-        demos (int):
-    """
+    """ 
+        Attributes:
+            coefficients (list[float]):
+            r2 (float):
+            demos (int):
+     """
 
     coefficients: list[float]
     r2: float
     demos: int
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
+
+
+
+
     def to_dict(self) -> dict[str, Any]:
         coefficients = self.coefficients
+
+
 
         r2 = self.r2
 
         demos = self.demos
 
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "coefficients": coefficients,
-                "r2": r2,
-                "demos": demos,
-            }
-        )
+        field_dict.update({
+            "coefficients": coefficients,
+            "r2": r2,
+            "demos": demos,
+        })
 
         return field_dict
+
+
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
         coefficients = cast(list[float], d.pop("coefficients"))
+
 
         r2 = d.pop("r2")
 
@@ -56,6 +74,7 @@ class RadiusSummary:
             r2=r2,
             demos=demos,
         )
+
 
         radius_summary.additional_properties = d
         return radius_summary

@@ -1,23 +1,32 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, TypeVar, cast
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
+
+from ..types import UNSET, Unset
 
 from ..models.run_in_conditions_item import RunInConditionsItem
 from ..models.run_in_count_target import RunInCountTarget
 from ..models.run_in_l_model import RunInLModel
 from ..models.run_in_maze import RunInMaze
 from ..types import UNSET, Unset
+from typing import cast
+
+
+
+
+
 
 T = TypeVar("T", bound="RunIn")
 
 
+
 @_attrs_define
 class RunIn:
-    """A learning run: the maze, the demonstrations (an analysis or the scripted demonstrator), the conditions
+    """ A learning run: the maze, the demonstrations (an analysis or the scripted demonstrator), the conditions
     and the learning settings (the CLI's reproduce flags, with the server's limits on one request).
 
         Attributes:
@@ -67,9 +76,9 @@ class RunIn:
             cv_folds (int | Unset): Folds of the cross-validated R^2 reported beside the in-sample one (states split at
                 random). Default: 5.
             cv_seed (int | Unset): Seeds the split of the states into the cross-validation folds. Default: 0.
-    """
+     """
 
-    name: str | Unset = ""
+    name: str | Unset = ''
     maze: RunInMaze | Unset = RunInMaze.FIG3
     layout: None | str | Unset = UNSET
     analysis_id: None | str | Unset = UNSET
@@ -89,7 +98,7 @@ class RunIn:
     beacon_seed: int | Unset = 0
     beacon_draws: int | Unset = 1
     max_steps: int | Unset = 5000000
-    baseline: str | Unset = ""
+    baseline: str | Unset = ''
     distance_unit: float | Unset = 1.0
     source_beacons: list[float] | Unset = UNSET
     count_target: RunInCountTarget | Unset = RunInCountTarget.N
@@ -99,12 +108,17 @@ class RunIn:
     cv_seed: int | Unset = 0
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
+
+
+
+
     def to_dict(self) -> dict[str, Any]:
         name = self.name
 
         maze: str | Unset = UNSET
         if not isinstance(self.maze, Unset):
             maze = self.maze.value
+
 
         layout: None | str | Unset
         if isinstance(self.layout, Unset):
@@ -125,11 +139,14 @@ class RunIn:
                 conditions_item = conditions_item_data.value
                 conditions.append(conditions_item)
 
+
+
         demos: list[int] | None | Unset
         if isinstance(self.demos, Unset):
             demos = UNSET
         elif isinstance(self.demos, list):
             demos = self.demos
+
 
         else:
             demos = self.demos
@@ -139,6 +156,7 @@ class RunIn:
             radii = UNSET
         elif isinstance(self.radii, list):
             radii = self.radii
+
 
         else:
             radii = self.radii
@@ -185,13 +203,17 @@ class RunIn:
         if not isinstance(self.source_beacons, Unset):
             source_beacons = self.source_beacons
 
+
+
         count_target: str | Unset = UNSET
         if not isinstance(self.count_target, Unset):
             count_target = self.count_target.value
 
+
         l_model: str | Unset = UNSET
         if not isinstance(self.l_model, Unset):
             l_model = self.l_model.value
+
 
         ridge_penalty = self.ridge_penalty
 
@@ -199,9 +221,11 @@ class RunIn:
 
         cv_seed = self.cv_seed
 
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update({})
+        field_dict.update({
+        })
         if name is not UNSET:
             field_dict["name"] = name
         if maze is not UNSET:
@@ -261,6 +285,8 @@ class RunIn:
 
         return field_dict
 
+
+
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
@@ -268,10 +294,13 @@ class RunIn:
 
         _maze = d.pop("maze", UNSET)
         maze: RunInMaze | Unset
-        if isinstance(_maze, Unset):
+        if isinstance(_maze,  Unset):
             maze = UNSET
         else:
             maze = RunInMaze(_maze)
+
+
+
 
         def _parse_layout(data: object) -> None | str | Unset:
             if data is None:
@@ -282,6 +311,7 @@ class RunIn:
 
         layout = _parse_layout(d.pop("layout", UNSET))
 
+
         def _parse_analysis_id(data: object) -> None | str | Unset:
             if data is None:
                 return data
@@ -291,6 +321,7 @@ class RunIn:
 
         analysis_id = _parse_analysis_id(d.pop("analysis_id", UNSET))
 
+
         _conditions = d.pop("conditions", UNSET)
         conditions: list[RunInConditionsItem] | Unset = UNSET
         if _conditions is not UNSET:
@@ -298,7 +329,10 @@ class RunIn:
             for conditions_item_data in _conditions:
                 conditions_item = RunInConditionsItem(conditions_item_data)
 
+
+
                 conditions.append(conditions_item)
+
 
         def _parse_demos(data: object) -> list[int] | None | Unset:
             if data is None:
@@ -317,6 +351,7 @@ class RunIn:
 
         demos = _parse_demos(d.pop("demos", UNSET))
 
+
         def _parse_radii(data: object) -> list[float] | None | Unset:
             if data is None:
                 return data
@@ -334,6 +369,7 @@ class RunIn:
 
         radii = _parse_radii(d.pop("radii", UNSET))
 
+
         def _parse_fig6_radius(data: object) -> float | None | Unset:
             if data is None:
                 return data
@@ -343,6 +379,7 @@ class RunIn:
 
         fig6_radius = _parse_fig6_radius(d.pop("fig6_radius", UNSET))
 
+
         def _parse_fig7_demos(data: object) -> int | None | Unset:
             if data is None:
                 return data
@@ -351,6 +388,7 @@ class RunIn:
             return cast(int | None | Unset, data)
 
         fig7_demos = _parse_fig7_demos(d.pop("fig7_demos", UNSET))
+
 
         runs = d.pop("runs", UNSET)
 
@@ -380,19 +418,26 @@ class RunIn:
 
         source_beacons = cast(list[float], d.pop("source_beacons", UNSET))
 
+
         _count_target = d.pop("count_target", UNSET)
         count_target: RunInCountTarget | Unset
-        if isinstance(_count_target, Unset):
+        if isinstance(_count_target,  Unset):
             count_target = UNSET
         else:
             count_target = RunInCountTarget(_count_target)
 
+
+
+
         _l_model = d.pop("l_model", UNSET)
         l_model: RunInLModel | Unset
-        if isinstance(_l_model, Unset):
+        if isinstance(_l_model,  Unset):
             l_model = UNSET
         else:
             l_model = RunInLModel(_l_model)
+
+
+
 
         ridge_penalty = d.pop("ridge_penalty", UNSET)
 
@@ -430,6 +475,7 @@ class RunIn:
             cv_folds=cv_folds,
             cv_seed=cv_seed,
         )
+
 
         run_in.additional_properties = d
         return run_in

@@ -1,6 +1,5 @@
 from enum import StrEnum
 
-
 class RunInConditionsItem(StrEnum):
     FLAT = "flat"
     INIT = "init"

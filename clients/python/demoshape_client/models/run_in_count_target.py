@@ -1,6 +1,5 @@
 from enum import StrEnum
 
-
 class RunInCountTarget(StrEnum):
     LOG1P = "log1p"
     N = "n"

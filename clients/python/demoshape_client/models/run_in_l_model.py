@@ -1,6 +1,5 @@
 from enum import StrEnum
 
-
 class RunInLModel(StrEnum):
     LSTSQ = "lstsq"
     NNLS = "nnls"

@@ -1,6 +1,5 @@
 from enum import StrEnum
 
-
 class RunInMaze(StrEnum):
     CLIFF_WALK = "cliff-walk"
     FIG3 = "fig3"

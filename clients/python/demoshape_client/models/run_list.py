@@ -1,31 +1,44 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+from typing import cast
+
 if TYPE_CHECKING:
-    from ..models.run_out import RunOut
+  from ..models.run_out import RunOut
+
+
+
 
 
 T = TypeVar("T", bound="RunList")
 
 
+
 @_attrs_define
 class RunList:
-    """
-    Attributes:
-        total (int):
-        items (list[RunOut]):
-    """
+    """ 
+        Attributes:
+            total (int):
+            items (list[RunOut]):
+     """
 
     total: int
     items: list[RunOut]
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
+
+
+
+
     def to_dict(self) -> dict[str, Any]:
+        from ..models.run_out import RunOut # noqa: PLC0415
         total = self.total
 
         items = []
@@ -33,35 +46,41 @@ class RunList:
             items_item = items_item_data.to_dict()
             items.append(items_item)
 
+
+
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "total": total,
-                "items": items,
-            }
-        )
+        field_dict.update({
+            "total": total,
+            "items": items,
+        })
 
         return field_dict
 
+
+
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.run_out import RunOut  # noqa: PLC0415
-
+        from ..models.run_out import RunOut # noqa: PLC0415
         d = dict(src_dict)
         total = d.pop("total")
 
         items = []
         _items = d.pop("items")
-        for items_item_data in _items:
+        for items_item_data in (_items):
             items_item = RunOut.from_dict(items_item_data)
 
+
+
             items.append(items_item)
+
 
         run_list = cls(
             total=total,
             items=items,
         )
+
 
         run_list.additional_properties = d
         return run_list

@@ -1,32 +1,40 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar, cast
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+from typing import cast
+
 if TYPE_CHECKING:
-    from ..models.job_out import JobOut
-    from ..models.run_out_params import RunOutParams
+  from ..models.job_out import JobOut
+  from ..models.run_out_params import RunOutParams
+
+
+
 
 
 T = TypeVar("T", bound="RunOut")
 
 
+
 @_attrs_define
 class RunOut:
-    """
-    Attributes:
-        id (str):
-        name (str):
-        analysis_id (None | str):
-        params (RunOutParams):
-        job (JobOut | None):
-        created_at (None | str):
-        has_results (bool):
-        partial (bool):
-    """
+    """ 
+        Attributes:
+            id (str):
+            name (str):
+            analysis_id (None | str):
+            params (RunOutParams):
+            job (JobOut | None):
+            created_at (None | str):
+            has_results (bool):
+            partial (bool):
+     """
 
     id: str
     name: str
@@ -38,9 +46,13 @@ class RunOut:
     partial: bool
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
-    def to_dict(self) -> dict[str, Any]:
-        from ..models.job_out import JobOut  # noqa: PLC0415
 
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.job_out import JobOut # noqa: PLC0415
+        from ..models.run_out_params import RunOutParams # noqa: PLC0415
         id = self.id
 
         name = self.name
@@ -63,28 +75,28 @@ class RunOut:
 
         partial = self.partial
 
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "id": id,
-                "name": name,
-                "analysis_id": analysis_id,
-                "params": params,
-                "job": job,
-                "created_at": created_at,
-                "has_results": has_results,
-                "partial": partial,
-            }
-        )
+        field_dict.update({
+            "id": id,
+            "name": name,
+            "analysis_id": analysis_id,
+            "params": params,
+            "job": job,
+            "created_at": created_at,
+            "has_results": has_results,
+            "partial": partial,
+        })
 
         return field_dict
 
+
+
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.job_out import JobOut  # noqa: PLC0415
-        from ..models.run_out_params import RunOutParams  # noqa: PLC0415
-
+        from ..models.job_out import JobOut # noqa: PLC0415
+        from ..models.run_out_params import RunOutParams # noqa: PLC0415
         d = dict(src_dict)
         id = d.pop("id")
 
@@ -97,7 +109,11 @@ class RunOut:
 
         analysis_id = _parse_analysis_id(d.pop("analysis_id"))
 
+
         params = RunOutParams.from_dict(d.pop("params"))
+
+
+
 
         def _parse_job(data: object) -> JobOut | None:
             if data is None:
@@ -107,6 +123,8 @@ class RunOut:
                     raise TypeError()
                 job_type_0 = JobOut.from_dict(data)
 
+
+
                 return job_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
@@ -114,12 +132,14 @@ class RunOut:
 
         job = _parse_job(d.pop("job"))
 
+
         def _parse_created_at(data: object) -> None | str:
             if data is None:
                 return data
             return cast(None | str, data)
 
         created_at = _parse_created_at(d.pop("created_at"))
+
 
         has_results = d.pop("has_results")
 
@@ -135,6 +155,7 @@ class RunOut:
             has_results=has_results,
             partial=partial,
         )
+
 
         run_out.additional_properties = d
         return run_out

@@ -1,6 +1,5 @@
 from enum import StrEnum
 
-
 class SessionInSource(StrEnum):
     BOT = "bot"
     HUMAN = "human"

@@ -1,25 +1,34 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, TypeVar
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+
+
+
+
+
+
 T = TypeVar("T", bound="SessionOut")
+
 
 
 @_attrs_define
 class SessionOut:
-    """
-    Attributes:
-        session_id (str):
-        token (str): Opens /api/play?session=<id>&token=<token>; shown only once
-        player (str):
-        source (str):
-        play_path (str):
-        tick_rate (float):
-    """
+    """ 
+        Attributes:
+            session_id (str):
+            token (str): Opens /api/play?session=<id>&token=<token>; shown only once
+            player (str):
+            source (str):
+            play_path (str):
+            tick_rate (float):
+     """
 
     session_id: str
     token: str
@@ -28,6 +37,10 @@ class SessionOut:
     play_path: str
     tick_rate: float
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+
+
+
 
     def to_dict(self) -> dict[str, Any]:
         session_id = self.session_id
@@ -42,20 +55,21 @@ class SessionOut:
 
         tick_rate = self.tick_rate
 
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "session_id": session_id,
-                "token": token,
-                "player": player,
-                "source": source,
-                "play_path": play_path,
-                "tick_rate": tick_rate,
-            }
-        )
+        field_dict.update({
+            "session_id": session_id,
+            "token": token,
+            "player": player,
+            "source": source,
+            "play_path": play_path,
+            "tick_rate": tick_rate,
+        })
 
         return field_dict
+
+
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
@@ -80,6 +94,7 @@ class SessionOut:
             play_path=play_path,
             tick_rate=tick_rate,
         )
+
 
         session_out.additional_properties = d
         return session_out

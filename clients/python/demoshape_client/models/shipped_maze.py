@@ -1,24 +1,33 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, TypeVar
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+
+
+
+
+
+
 T = TypeVar("T", bound="ShippedMaze")
+
 
 
 @_attrs_define
 class ShippedMaze:
-    """
-    Attributes:
-        name (str):
-        rows (int):
-        cols (int):
-        optimal_return (float):
-        layout (str):
-    """
+    """ 
+        Attributes:
+            name (str):
+            rows (int):
+            cols (int):
+            optimal_return (float):
+            layout (str):
+     """
 
     name: str
     rows: int
@@ -26,6 +35,10 @@ class ShippedMaze:
     optimal_return: float
     layout: str
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+
+
+
 
     def to_dict(self) -> dict[str, Any]:
         name = self.name
@@ -38,19 +51,20 @@ class ShippedMaze:
 
         layout = self.layout
 
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "name": name,
-                "rows": rows,
-                "cols": cols,
-                "optimal_return": optimal_return,
-                "layout": layout,
-            }
-        )
+        field_dict.update({
+            "name": name,
+            "rows": rows,
+            "cols": cols,
+            "optimal_return": optimal_return,
+            "layout": layout,
+        })
 
         return field_dict
+
+
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
@@ -72,6 +86,7 @@ class ShippedMaze:
             optimal_return=optimal_return,
             layout=layout,
         )
+
 
         shipped_maze.additional_properties = d
         return shipped_maze

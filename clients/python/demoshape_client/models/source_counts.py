@@ -1,41 +1,55 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, TypeVar
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+
+
+
+
+
+
 T = TypeVar("T", bound="SourceCounts")
+
 
 
 @_attrs_define
 class SourceCounts:
-    """
-    Attributes:
-        episodes (int):
-        successful_episodes (int):
-    """
+    """ 
+        Attributes:
+            episodes (int):
+            successful_episodes (int):
+     """
 
     episodes: int
     successful_episodes: int
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+
+
+
 
     def to_dict(self) -> dict[str, Any]:
         episodes = self.episodes
 
         successful_episodes = self.successful_episodes
 
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "episodes": episodes,
-                "successful_episodes": successful_episodes,
-            }
-        )
+        field_dict.update({
+            "episodes": episodes,
+            "successful_episodes": successful_episodes,
+        })
 
         return field_dict
+
+
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
@@ -48,6 +62,7 @@ class SourceCounts:
             episodes=episodes,
             successful_episodes=successful_episodes,
         )
+
 
         source_counts.additional_properties = d
         return source_counts

@@ -1,30 +1,38 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar, cast
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+from typing import cast
+
 if TYPE_CHECKING:
-    from ..models.stats_out_by_source import StatsOutBySource
+  from ..models.stats_out_by_source import StatsOutBySource
+
+
+
 
 
 T = TypeVar("T", bound="StatsOut")
 
 
+
 @_attrs_define
 class StatsOut:
-    """
-    Attributes:
-        players (int):
-        sessions (int):
-        games (int):
-        episodes (int):
-        successful_episodes (int):
-        success_rate (float | None): null before the first episode
-        by_source (StatsOutBySource):
-    """
+    """ 
+        Attributes:
+            players (int):
+            sessions (int):
+            games (int):
+            episodes (int):
+            successful_episodes (int):
+            success_rate (float | None): null before the first episode
+            by_source (StatsOutBySource):
+     """
 
     players: int
     sessions: int
@@ -35,7 +43,12 @@ class StatsOut:
     by_source: StatsOutBySource
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
+
+
+
+
     def to_dict(self) -> dict[str, Any]:
+        from ..models.stats_out_by_source import StatsOutBySource # noqa: PLC0415
         players = self.players
 
         sessions = self.sessions
@@ -51,26 +64,26 @@ class StatsOut:
 
         by_source = self.by_source.to_dict()
 
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "players": players,
-                "sessions": sessions,
-                "games": games,
-                "episodes": episodes,
-                "successful_episodes": successful_episodes,
-                "success_rate": success_rate,
-                "by_source": by_source,
-            }
-        )
+        field_dict.update({
+            "players": players,
+            "sessions": sessions,
+            "games": games,
+            "episodes": episodes,
+            "successful_episodes": successful_episodes,
+            "success_rate": success_rate,
+            "by_source": by_source,
+        })
 
         return field_dict
 
+
+
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.stats_out_by_source import StatsOutBySource  # noqa: PLC0415
-
+        from ..models.stats_out_by_source import StatsOutBySource # noqa: PLC0415
         d = dict(src_dict)
         players = d.pop("players")
 
@@ -89,7 +102,11 @@ class StatsOut:
 
         success_rate = _parse_success_rate(d.pop("success_rate"))
 
+
         by_source = StatsOutBySource.from_dict(d.pop("by_source"))
+
+
+
 
         stats_out = cls(
             players=players,
@@ -100,6 +117,7 @@ class StatsOut:
             success_rate=success_rate,
             by_source=by_source,
         )
+
 
         stats_out.additional_properties = d
         return stats_out

@@ -1,40 +1,61 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
+from typing import cast
+
 if TYPE_CHECKING:
-    from ..models.source_counts import SourceCounts
+  from ..models.source_counts import SourceCounts
+
+
+
 
 
 T = TypeVar("T", bound="StatsOutBySource")
 
 
+
 @_attrs_define
 class StatsOutBySource:
+    
+
     additional_properties: dict[str, SourceCounts] = _attrs_field(init=False, factory=dict)
 
-    def to_dict(self) -> dict[str, Any]:
 
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.source_counts import SourceCounts # noqa: PLC0415
+        
         field_dict: dict[str, Any] = {}
         for prop_name, prop in self.additional_properties.items():
             field_dict[prop_name] = prop.to_dict()
 
+
         return field_dict
+
+
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.source_counts import SourceCounts  # noqa: PLC0415
-
+        from ..models.source_counts import SourceCounts # noqa: PLC0415
         d = dict(src_dict)
-        stats_out_by_source = cls()
+        stats_out_by_source = cls(
+        )
+
 
         additional_properties = {}
         for prop_name, prop_dict in d.items():
             additional_property = SourceCounts.from_dict(prop_dict)
+
+
 
             additional_properties[prop_name] = additional_property
 

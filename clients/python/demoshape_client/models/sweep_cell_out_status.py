@@ -1,6 +1,5 @@
 from enum import StrEnum
 
-
 class SweepCellOutStatus(StrEnum):
     DONE = "done"
     PENDING = "pending"

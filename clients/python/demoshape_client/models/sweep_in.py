@@ -1,25 +1,32 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar, cast
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
 
+from ..types import UNSET, Unset
+from typing import cast
+
 if TYPE_CHECKING:
-    from ..models.run_in import RunIn
-    from ..models.sweep_in_cells_type_0_item import SweepInCellsType0Item
-    from ..models.sweep_in_grid_type_0 import SweepInGridType0
+  from ..models.run_in import RunIn
+  from ..models.sweep_in_cells_type_0_item import SweepInCellsType0Item
+  from ..models.sweep_in_grid_type_0 import SweepInGridType0
+
+
+
 
 
 T = TypeVar("T", bound="SweepIn")
 
 
+
 @_attrs_define
 class SweepIn:
-    """A sweep: a base run (``POST /api/runs``'s body) and either a grid (setting -> values; every combination
+    """ A sweep: a base run (``POST /api/runs``'s body) and either a grid (setting -> values; every combination
     is a cell) or an explicit list of cells (setting -> value). Any run setting may vary by its field name
     (``scale``, ``alpha``, ``distance_unit``, ``maze``, ``radius`` = one counting radius ...); a list setting's
     value is a list.
@@ -31,17 +38,22 @@ class SweepIn:
                 and the learning settings (the CLI's reproduce flags, with the server's limits on one request).
             grid (None | SweepInGridType0 | Unset): setting -> its values; every combination is a cell (at most 200)
             cells (list[SweepInCellsType0Item] | None | Unset): the cells, each setting -> value (instead of a grid)
-    """
+     """
 
-    name: str | Unset = ""
+    name: str | Unset = ''
     base: RunIn | Unset = UNSET
     grid: None | SweepInGridType0 | Unset = UNSET
     cells: list[SweepInCellsType0Item] | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
-    def to_dict(self) -> dict[str, Any]:
-        from ..models.sweep_in_grid_type_0 import SweepInGridType0  # noqa: PLC0415
 
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.run_in import RunIn # noqa: PLC0415
+        from ..models.sweep_in_cells_type_0_item import SweepInCellsType0Item # noqa: PLC0415
+        from ..models.sweep_in_grid_type_0 import SweepInGridType0 # noqa: PLC0415
         name = self.name
 
         base: dict[str, Any] | Unset = UNSET
@@ -65,12 +77,15 @@ class SweepIn:
                 cells_type_0_item = cells_type_0_item_data.to_dict()
                 cells.append(cells_type_0_item)
 
+
         else:
             cells = self.cells
 
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update({})
+        field_dict.update({
+        })
         if name is not UNSET:
             field_dict["name"] = name
         if base is not UNSET:
@@ -82,21 +97,25 @@ class SweepIn:
 
         return field_dict
 
+
+
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.run_in import RunIn  # noqa: PLC0415
-        from ..models.sweep_in_cells_type_0_item import SweepInCellsType0Item  # noqa: PLC0415
-        from ..models.sweep_in_grid_type_0 import SweepInGridType0  # noqa: PLC0415
-
+        from ..models.run_in import RunIn # noqa: PLC0415
+        from ..models.sweep_in_cells_type_0_item import SweepInCellsType0Item # noqa: PLC0415
+        from ..models.sweep_in_grid_type_0 import SweepInGridType0 # noqa: PLC0415
         d = dict(src_dict)
         name = d.pop("name", UNSET)
 
         _base = d.pop("base", UNSET)
         base: RunIn | Unset
-        if isinstance(_base, Unset):
+        if isinstance(_base,  Unset):
             base = UNSET
         else:
             base = RunIn.from_dict(_base)
+
+
+
 
         def _parse_grid(data: object) -> None | SweepInGridType0 | Unset:
             if data is None:
@@ -108,12 +127,15 @@ class SweepIn:
                     raise TypeError()
                 grid_type_0 = SweepInGridType0.from_dict(data)
 
+
+
                 return grid_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             return cast(None | SweepInGridType0 | Unset, data)
 
         grid = _parse_grid(d.pop("grid", UNSET))
+
 
         def _parse_cells(data: object) -> list[SweepInCellsType0Item] | None | Unset:
             if data is None:
@@ -125,8 +147,10 @@ class SweepIn:
                     raise TypeError()
                 cells_type_0 = []
                 _cells_type_0 = data
-                for cells_type_0_item_data in _cells_type_0:
+                for cells_type_0_item_data in (_cells_type_0):
                     cells_type_0_item = SweepInCellsType0Item.from_dict(cells_type_0_item_data)
+
+
 
                     cells_type_0.append(cells_type_0_item)
 
@@ -137,12 +161,14 @@ class SweepIn:
 
         cells = _parse_cells(d.pop("cells", UNSET))
 
+
         sweep_in = cls(
             name=name,
             base=base,
             grid=grid,
             cells=cells,
         )
+
 
         sweep_in.additional_properties = d
         return sweep_in

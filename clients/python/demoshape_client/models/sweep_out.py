@@ -1,36 +1,43 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar, cast
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
 
+from ..types import UNSET, Unset
+from typing import cast
+
 if TYPE_CHECKING:
-    from ..models.job_out import JobOut
-    from ..models.sweep_cell_out import SweepCellOut
-    from ..models.sweep_out_params import SweepOutParams
+  from ..models.job_out import JobOut
+  from ..models.sweep_cell_out import SweepCellOut
+  from ..models.sweep_out_params import SweepOutParams
+
+
+
 
 
 T = TypeVar("T", bound="SweepOut")
 
 
+
 @_attrs_define
 class SweepOut:
-    """A sweep: its settings (``base`` config, ``grid`` or ``cells``), its job and its cells.
+    """ A sweep: its settings (``base`` config, ``grid`` or ``cells``), its job and its cells.
 
-    Attributes:
-        id (str):
-        name (str):
-        params (SweepOutParams):
-        job (JobOut | None):
-        created_at (None | str):
-        cells_done (int):
-        cells_total (int):
-        cells (list[SweepCellOut] | None | Unset):
-    """
+        Attributes:
+            id (str):
+            name (str):
+            params (SweepOutParams):
+            job (JobOut | None):
+            created_at (None | str):
+            cells_done (int):
+            cells_total (int):
+            cells (list[SweepCellOut] | None | Unset):
+     """
 
     id: str
     name: str
@@ -42,9 +49,14 @@ class SweepOut:
     cells: list[SweepCellOut] | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
-    def to_dict(self) -> dict[str, Any]:
-        from ..models.job_out import JobOut  # noqa: PLC0415
 
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.job_out import JobOut # noqa: PLC0415
+        from ..models.sweep_cell_out import SweepCellOut # noqa: PLC0415
+        from ..models.sweep_out_params import SweepOutParams # noqa: PLC0415
         id = self.id
 
         name = self.name
@@ -73,39 +85,43 @@ class SweepOut:
                 cells_type_0_item = cells_type_0_item_data.to_dict()
                 cells.append(cells_type_0_item)
 
+
         else:
             cells = self.cells
 
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update(
-            {
-                "id": id,
-                "name": name,
-                "params": params,
-                "job": job,
-                "created_at": created_at,
-                "cells_done": cells_done,
-                "cells_total": cells_total,
-            }
-        )
+        field_dict.update({
+            "id": id,
+            "name": name,
+            "params": params,
+            "job": job,
+            "created_at": created_at,
+            "cells_done": cells_done,
+            "cells_total": cells_total,
+        })
         if cells is not UNSET:
             field_dict["cells"] = cells
 
         return field_dict
 
+
+
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.job_out import JobOut  # noqa: PLC0415
-        from ..models.sweep_cell_out import SweepCellOut  # noqa: PLC0415
-        from ..models.sweep_out_params import SweepOutParams  # noqa: PLC0415
-
+        from ..models.job_out import JobOut # noqa: PLC0415
+        from ..models.sweep_cell_out import SweepCellOut # noqa: PLC0415
+        from ..models.sweep_out_params import SweepOutParams # noqa: PLC0415
         d = dict(src_dict)
         id = d.pop("id")
 
         name = d.pop("name")
 
         params = SweepOutParams.from_dict(d.pop("params"))
+
+
+
 
         def _parse_job(data: object) -> JobOut | None:
             if data is None:
@@ -115,6 +131,8 @@ class SweepOut:
                     raise TypeError()
                 job_type_0 = JobOut.from_dict(data)
 
+
+
                 return job_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
@@ -122,12 +140,14 @@ class SweepOut:
 
         job = _parse_job(d.pop("job"))
 
+
         def _parse_created_at(data: object) -> None | str:
             if data is None:
                 return data
             return cast(None | str, data)
 
         created_at = _parse_created_at(d.pop("created_at"))
+
 
         cells_done = d.pop("cells_done")
 
@@ -143,8 +163,10 @@ class SweepOut:
                     raise TypeError()
                 cells_type_0 = []
                 _cells_type_0 = data
-                for cells_type_0_item_data in _cells_type_0:
+                for cells_type_0_item_data in (_cells_type_0):
                     cells_type_0_item = SweepCellOut.from_dict(cells_type_0_item_data)
+
+
 
                     cells_type_0.append(cells_type_0_item)
 
@@ -154,6 +176,7 @@ class SweepOut:
             return cast(list[SweepCellOut] | None | Unset, data)
 
         cells = _parse_cells(d.pop("cells", UNSET))
+
 
         sweep_out = cls(
             id=id,
@@ -165,6 +188,7 @@ class SweepOut:
             cells_total=cells_total,
             cells=cells,
         )
+
 
         sweep_out.additional_properties = d
         return sweep_out

@@ -1,63 +1,86 @@
 from http import HTTPStatus
-from typing import Any
+from typing import Any, cast
 from urllib.parse import quote
 
 import httpx
 
-from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
 from ...models.error_out import ErrorOut
 from ...models.figure_out import FigureOut
-from ...types import Response
+from typing import cast
+
 
 
 def _get_kwargs(
     analysis_id: str,
+
 ) -> dict[str, Any]:
+    
+
+    
+
+    
 
     _kwargs: dict[str, Any] = {
         "method": "get",
-        "url": "/api/figures/analysis/{analysis_id}/fit".format(
-            analysis_id=quote(str(analysis_id), safe=""),
-        ),
+        "url": "/api/figures/analysis/{analysis_id}/fit".format(analysis_id=quote(str(analysis_id), safe=""),),
     }
 
+
     return _kwargs
+
 
 
 def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorOut | FigureOut | None:
     if response.status_code == 200:
         response_200 = FigureOut.from_dict(response.json())
 
+
+
         return response_200
 
     if response.status_code == 401:
         response_401 = ErrorOut.from_dict(response.json())
+
+
 
         return response_401
 
     if response.status_code == 403:
         response_403 = ErrorOut.from_dict(response.json())
 
+
+
         return response_403
 
     if response.status_code == 404:
         response_404 = ErrorOut.from_dict(response.json())
+
+
 
         return response_404
 
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
 
+
+
         return response_422
 
     if response.status_code == 500:
         response_500 = ErrorOut.from_dict(response.json())
 
+
+
         return response_500
 
     if response.status_code == 503:
         response_503 = ErrorOut.from_dict(response.json())
+
+
 
         return response_503
 
@@ -67,9 +90,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return None
 
 
-def _build_response(
-    *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[ErrorOut | FigureOut]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[ErrorOut | FigureOut]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -82,8 +103,9 @@ def sync_detailed(
     analysis_id: str,
     *,
     client: AuthenticatedClient,
+
 ) -> Response[ErrorOut | FigureOut]:
-    """L's coefficients and R^2 per radius
+    """ L's coefficients and R^2 per radius
 
     Args:
         analysis_id (str):
@@ -94,10 +116,12 @@ def sync_detailed(
 
     Returns:
         Response[ErrorOut | FigureOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         analysis_id=analysis_id,
+
     )
 
     response = client.get_httpx_client().request(
@@ -106,13 +130,13 @@ def sync_detailed(
 
     return _build_response(client=client, response=response)
 
-
 def sync(
     analysis_id: str,
     *,
     client: AuthenticatedClient,
+
 ) -> ErrorOut | FigureOut | None:
-    """L's coefficients and R^2 per radius
+    """ L's coefficients and R^2 per radius
 
     Args:
         analysis_id (str):
@@ -123,20 +147,22 @@ def sync(
 
     Returns:
         ErrorOut | FigureOut
-    """
+     """
+
 
     return sync_detailed(
         analysis_id=analysis_id,
-        client=client,
-    ).parsed
+client=client,
 
+    ).parsed
 
 async def asyncio_detailed(
     analysis_id: str,
     *,
     client: AuthenticatedClient,
+
 ) -> Response[ErrorOut | FigureOut]:
-    """L's coefficients and R^2 per radius
+    """ L's coefficients and R^2 per radius
 
     Args:
         analysis_id (str):
@@ -147,23 +173,27 @@ async def asyncio_detailed(
 
     Returns:
         Response[ErrorOut | FigureOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         analysis_id=analysis_id,
+
     )
 
-    response = await client.get_async_httpx_client().request(**kwargs)
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
 
     return _build_response(client=client, response=response)
-
 
 async def asyncio(
     analysis_id: str,
     *,
     client: AuthenticatedClient,
+
 ) -> ErrorOut | FigureOut | None:
-    """L's coefficients and R^2 per radius
+    """ L's coefficients and R^2 per radius
 
     Args:
         analysis_id (str):
@@ -174,11 +204,11 @@ async def asyncio(
 
     Returns:
         ErrorOut | FigureOut
-    """
+     """
 
-    return (
-        await asyncio_detailed(
-            analysis_id=analysis_id,
-            client=client,
-        )
-    ).parsed
+
+    return (await asyncio_detailed(
+        analysis_id=analysis_id,
+client=client,
+
+    )).parsed

@@ -1,24 +1,32 @@
 from http import HTTPStatus
-from typing import Any
+from typing import Any, cast
 from urllib.parse import quote
 
 import httpx
 
-from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
 from ...models.error_out import ErrorOut
 from ...models.figure_out import FigureOut
-from ...types import UNSET, Response, Unset
+from ...types import UNSET, Unset
+from typing import cast
+
 
 
 def _get_kwargs(
     analysis_id: str,
     *,
     radius: float | None | Unset = UNSET,
-    maze: str | Unset = "fig3",
+    maze: str | Unset = 'fig3',
     scale: float | Unset = 1.0,
     offset: float | Unset = 0.0,
+
 ) -> dict[str, Any]:
+    
+
+    
 
     params: dict[str, Any] = {}
 
@@ -35,52 +43,68 @@ def _get_kwargs(
 
     params["offset"] = offset
 
+
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
 
     _kwargs: dict[str, Any] = {
         "method": "get",
-        "url": "/api/figures/analysis/{analysis_id}/values".format(
-            analysis_id=quote(str(analysis_id), safe=""),
-        ),
+        "url": "/api/figures/analysis/{analysis_id}/values".format(analysis_id=quote(str(analysis_id), safe=""),),
         "params": params,
     }
 
+
     return _kwargs
+
 
 
 def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorOut | FigureOut | None:
     if response.status_code == 200:
         response_200 = FigureOut.from_dict(response.json())
 
+
+
         return response_200
 
     if response.status_code == 401:
         response_401 = ErrorOut.from_dict(response.json())
+
+
 
         return response_401
 
     if response.status_code == 403:
         response_403 = ErrorOut.from_dict(response.json())
 
+
+
         return response_403
 
     if response.status_code == 404:
         response_404 = ErrorOut.from_dict(response.json())
+
+
 
         return response_404
 
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
 
+
+
         return response_422
 
     if response.status_code == 500:
         response_500 = ErrorOut.from_dict(response.json())
 
+
+
         return response_500
 
     if response.status_code == 503:
         response_503 = ErrorOut.from_dict(response.json())
+
+
 
         return response_503
 
@@ -90,9 +114,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return None
 
 
-def _build_response(
-    *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[ErrorOut | FigureOut]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[ErrorOut | FigureOut]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -106,11 +128,12 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     radius: float | None | Unset = UNSET,
-    maze: str | Unset = "fig3",
+    maze: str | Unset = 'fig3',
     scale: float | Unset = 1.0,
     offset: float | Unset = 0.0,
+
 ) -> Response[ErrorOut | FigureOut]:
-    """The value V that L predicts over a shipped maze
+    """ The value V that L predicts over a shipped maze
 
     Args:
         analysis_id (str):
@@ -125,14 +148,16 @@ def sync_detailed(
 
     Returns:
         Response[ErrorOut | FigureOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         analysis_id=analysis_id,
-        radius=radius,
-        maze=maze,
-        scale=scale,
-        offset=offset,
+radius=radius,
+maze=maze,
+scale=scale,
+offset=offset,
+
     )
 
     response = client.get_httpx_client().request(
@@ -141,17 +166,17 @@ def sync_detailed(
 
     return _build_response(client=client, response=response)
 
-
 def sync(
     analysis_id: str,
     *,
     client: AuthenticatedClient,
     radius: float | None | Unset = UNSET,
-    maze: str | Unset = "fig3",
+    maze: str | Unset = 'fig3',
     scale: float | Unset = 1.0,
     offset: float | Unset = 0.0,
+
 ) -> ErrorOut | FigureOut | None:
-    """The value V that L predicts over a shipped maze
+    """ The value V that L predicts over a shipped maze
 
     Args:
         analysis_id (str):
@@ -166,28 +191,30 @@ def sync(
 
     Returns:
         ErrorOut | FigureOut
-    """
+     """
+
 
     return sync_detailed(
         analysis_id=analysis_id,
-        client=client,
-        radius=radius,
-        maze=maze,
-        scale=scale,
-        offset=offset,
-    ).parsed
+client=client,
+radius=radius,
+maze=maze,
+scale=scale,
+offset=offset,
 
+    ).parsed
 
 async def asyncio_detailed(
     analysis_id: str,
     *,
     client: AuthenticatedClient,
     radius: float | None | Unset = UNSET,
-    maze: str | Unset = "fig3",
+    maze: str | Unset = 'fig3',
     scale: float | Unset = 1.0,
     offset: float | Unset = 0.0,
+
 ) -> Response[ErrorOut | FigureOut]:
-    """The value V that L predicts over a shipped maze
+    """ The value V that L predicts over a shipped maze
 
     Args:
         analysis_id (str):
@@ -202,31 +229,35 @@ async def asyncio_detailed(
 
     Returns:
         Response[ErrorOut | FigureOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         analysis_id=analysis_id,
-        radius=radius,
-        maze=maze,
-        scale=scale,
-        offset=offset,
+radius=radius,
+maze=maze,
+scale=scale,
+offset=offset,
+
     )
 
-    response = await client.get_async_httpx_client().request(**kwargs)
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
 
     return _build_response(client=client, response=response)
-
 
 async def asyncio(
     analysis_id: str,
     *,
     client: AuthenticatedClient,
     radius: float | None | Unset = UNSET,
-    maze: str | Unset = "fig3",
+    maze: str | Unset = 'fig3',
     scale: float | Unset = 1.0,
     offset: float | Unset = 0.0,
+
 ) -> ErrorOut | FigureOut | None:
-    """The value V that L predicts over a shipped maze
+    """ The value V that L predicts over a shipped maze
 
     Args:
         analysis_id (str):
@@ -241,15 +272,15 @@ async def asyncio(
 
     Returns:
         ErrorOut | FigureOut
-    """
+     """
 
-    return (
-        await asyncio_detailed(
-            analysis_id=analysis_id,
-            client=client,
-            radius=radius,
-            maze=maze,
-            scale=scale,
-            offset=offset,
-        )
-    ).parsed
+
+    return (await asyncio_detailed(
+        analysis_id=analysis_id,
+client=client,
+radius=radius,
+maze=maze,
+scale=scale,
+offset=offset,
+
+    )).parsed

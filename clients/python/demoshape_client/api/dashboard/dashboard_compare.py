@@ -1,14 +1,19 @@
 from http import HTTPStatus
-from typing import Any
+from typing import Any, cast
+from urllib.parse import quote
 
 import httpx
 
-from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
 from ...models.dashboard_compare_what import DashboardCompareWhat
 from ...models.error_out import ErrorOut
 from ...models.figure_out import FigureOut
-from ...types import UNSET, Response, Unset
+from ...types import UNSET, Unset
+from typing import cast
+
 
 
 def _get_kwargs(
@@ -17,11 +22,16 @@ def _get_kwargs(
     condition: list[str] | None | Unset = UNSET,
     log: bool | Unset = True,
     what: DashboardCompareWhat | Unset = DashboardCompareWhat.RETURN,
+
 ) -> dict[str, Any]:
+    
+
+    
 
     params: dict[str, Any] = {}
 
     json_run = run
+
 
     params["run"] = json_run
 
@@ -30,6 +40,7 @@ def _get_kwargs(
         json_condition = UNSET
     elif isinstance(condition, list):
         json_condition = condition
+
 
     else:
         json_condition = condition
@@ -43,7 +54,9 @@ def _get_kwargs(
 
     params["what"] = json_what
 
+
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
 
     _kwargs: dict[str, Any] = {
         "method": "get",
@@ -51,42 +64,58 @@ def _get_kwargs(
         "params": params,
     }
 
+
     return _kwargs
+
 
 
 def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorOut | FigureOut | None:
     if response.status_code == 200:
         response_200 = FigureOut.from_dict(response.json())
 
+
+
         return response_200
 
     if response.status_code == 401:
         response_401 = ErrorOut.from_dict(response.json())
+
+
 
         return response_401
 
     if response.status_code == 403:
         response_403 = ErrorOut.from_dict(response.json())
 
+
+
         return response_403
 
     if response.status_code == 404:
         response_404 = ErrorOut.from_dict(response.json())
+
+
 
         return response_404
 
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
 
+
+
         return response_422
 
     if response.status_code == 500:
         response_500 = ErrorOut.from_dict(response.json())
 
+
+
         return response_500
 
     if response.status_code == 503:
         response_503 = ErrorOut.from_dict(response.json())
+
+
 
         return response_503
 
@@ -96,9 +125,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return None
 
 
-def _build_response(
-    *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[ErrorOut | FigureOut]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[ErrorOut | FigureOut]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -114,8 +141,9 @@ def sync_detailed(
     condition: list[str] | None | Unset = UNSET,
     log: bool | Unset = True,
     what: DashboardCompareWhat | Unset = DashboardCompareWhat.RETURN,
+
 ) -> Response[ErrorOut | FigureOut]:
-    """Two or more runs' learning curves overlaid
+    """ Two or more runs' learning curves overlaid
 
     Args:
         run (list[str]):
@@ -129,13 +157,15 @@ def sync_detailed(
 
     Returns:
         Response[ErrorOut | FigureOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         run=run,
-        condition=condition,
-        log=log,
-        what=what,
+condition=condition,
+log=log,
+what=what,
+
     )
 
     response = client.get_httpx_client().request(
@@ -144,7 +174,6 @@ def sync_detailed(
 
     return _build_response(client=client, response=response)
 
-
 def sync(
     *,
     client: AuthenticatedClient,
@@ -152,8 +181,9 @@ def sync(
     condition: list[str] | None | Unset = UNSET,
     log: bool | Unset = True,
     what: DashboardCompareWhat | Unset = DashboardCompareWhat.RETURN,
+
 ) -> ErrorOut | FigureOut | None:
-    """Two or more runs' learning curves overlaid
+    """ Two or more runs' learning curves overlaid
 
     Args:
         run (list[str]):
@@ -167,16 +197,17 @@ def sync(
 
     Returns:
         ErrorOut | FigureOut
-    """
+     """
+
 
     return sync_detailed(
         client=client,
-        run=run,
-        condition=condition,
-        log=log,
-        what=what,
-    ).parsed
+run=run,
+condition=condition,
+log=log,
+what=what,
 
+    ).parsed
 
 async def asyncio_detailed(
     *,
@@ -185,8 +216,9 @@ async def asyncio_detailed(
     condition: list[str] | None | Unset = UNSET,
     log: bool | Unset = True,
     what: DashboardCompareWhat | Unset = DashboardCompareWhat.RETURN,
+
 ) -> Response[ErrorOut | FigureOut]:
-    """Two or more runs' learning curves overlaid
+    """ Two or more runs' learning curves overlaid
 
     Args:
         run (list[str]):
@@ -200,19 +232,22 @@ async def asyncio_detailed(
 
     Returns:
         Response[ErrorOut | FigureOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         run=run,
-        condition=condition,
-        log=log,
-        what=what,
+condition=condition,
+log=log,
+what=what,
+
     )
 
-    response = await client.get_async_httpx_client().request(**kwargs)
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
 
     return _build_response(client=client, response=response)
-
 
 async def asyncio(
     *,
@@ -221,8 +256,9 @@ async def asyncio(
     condition: list[str] | None | Unset = UNSET,
     log: bool | Unset = True,
     what: DashboardCompareWhat | Unset = DashboardCompareWhat.RETURN,
+
 ) -> ErrorOut | FigureOut | None:
-    """Two or more runs' learning curves overlaid
+    """ Two or more runs' learning curves overlaid
 
     Args:
         run (list[str]):
@@ -236,14 +272,14 @@ async def asyncio(
 
     Returns:
         ErrorOut | FigureOut
-    """
+     """
 
-    return (
-        await asyncio_detailed(
-            client=client,
-            run=run,
-            condition=condition,
-            log=log,
-            what=what,
-        )
-    ).parsed
+
+    return (await asyncio_detailed(
+        client=client,
+run=run,
+condition=condition,
+log=log,
+what=what,
+
+    )).parsed

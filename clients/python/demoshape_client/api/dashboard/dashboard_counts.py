@@ -1,14 +1,19 @@
 from http import HTTPStatus
-from typing import Any
+from typing import Any, cast
+from urllib.parse import quote
 
 import httpx
 
-from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
 from ...models.dashboard_counts_source_type_0 import DashboardCountsSourceType0
 from ...models.error_out import ErrorOut
 from ...models.figure_out import FigureOut
-from ...types import UNSET, Response, Unset
+from ...types import UNSET, Unset
+from typing import cast
+
 
 
 def _get_kwargs(
@@ -18,7 +23,11 @@ def _get_kwargs(
     radius: float | Unset = 2.0,
     cap: int | Unset = 200,
     beacon_seed: int | Unset = 0,
+
 ) -> dict[str, Any]:
+    
+
+    
 
     params: dict[str, Any] = {}
 
@@ -44,7 +53,9 @@ def _get_kwargs(
 
     params["beacon_seed"] = beacon_seed
 
+
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
 
     _kwargs: dict[str, Any] = {
         "method": "get",
@@ -52,42 +63,58 @@ def _get_kwargs(
         "params": params,
     }
 
+
     return _kwargs
+
 
 
 def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorOut | FigureOut | None:
     if response.status_code == 200:
         response_200 = FigureOut.from_dict(response.json())
 
+
+
         return response_200
 
     if response.status_code == 401:
         response_401 = ErrorOut.from_dict(response.json())
+
+
 
         return response_401
 
     if response.status_code == 403:
         response_403 = ErrorOut.from_dict(response.json())
 
+
+
         return response_403
 
     if response.status_code == 404:
         response_404 = ErrorOut.from_dict(response.json())
+
+
 
         return response_404
 
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
 
+
+
         return response_422
 
     if response.status_code == 500:
         response_500 = ErrorOut.from_dict(response.json())
 
+
+
         return response_500
 
     if response.status_code == 503:
         response_503 = ErrorOut.from_dict(response.json())
+
+
 
         return response_503
 
@@ -97,9 +124,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return None
 
 
-def _build_response(
-    *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[ErrorOut | FigureOut]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[ErrorOut | FigureOut]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -116,8 +141,9 @@ def sync_detailed(
     radius: float | Unset = 2.0,
     cap: int | Unset = 200,
     beacon_seed: int | Unset = 0,
+
 ) -> Response[ErrorOut | FigureOut]:
-    """Fig. 5 computed now over the matching successful episodes
+    """ Fig. 5 computed now over the matching successful episodes
 
     Args:
         player (None | str | Unset):
@@ -132,14 +158,16 @@ def sync_detailed(
 
     Returns:
         Response[ErrorOut | FigureOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         player=player,
-        source=source,
-        radius=radius,
-        cap=cap,
-        beacon_seed=beacon_seed,
+source=source,
+radius=radius,
+cap=cap,
+beacon_seed=beacon_seed,
+
     )
 
     response = client.get_httpx_client().request(
@@ -147,7 +175,6 @@ def sync_detailed(
     )
 
     return _build_response(client=client, response=response)
-
 
 def sync(
     *,
@@ -157,8 +184,9 @@ def sync(
     radius: float | Unset = 2.0,
     cap: int | Unset = 200,
     beacon_seed: int | Unset = 0,
+
 ) -> ErrorOut | FigureOut | None:
-    """Fig. 5 computed now over the matching successful episodes
+    """ Fig. 5 computed now over the matching successful episodes
 
     Args:
         player (None | str | Unset):
@@ -173,17 +201,18 @@ def sync(
 
     Returns:
         ErrorOut | FigureOut
-    """
+     """
+
 
     return sync_detailed(
         client=client,
-        player=player,
-        source=source,
-        radius=radius,
-        cap=cap,
-        beacon_seed=beacon_seed,
-    ).parsed
+player=player,
+source=source,
+radius=radius,
+cap=cap,
+beacon_seed=beacon_seed,
 
+    ).parsed
 
 async def asyncio_detailed(
     *,
@@ -193,8 +222,9 @@ async def asyncio_detailed(
     radius: float | Unset = 2.0,
     cap: int | Unset = 200,
     beacon_seed: int | Unset = 0,
+
 ) -> Response[ErrorOut | FigureOut]:
-    """Fig. 5 computed now over the matching successful episodes
+    """ Fig. 5 computed now over the matching successful episodes
 
     Args:
         player (None | str | Unset):
@@ -209,20 +239,23 @@ async def asyncio_detailed(
 
     Returns:
         Response[ErrorOut | FigureOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         player=player,
-        source=source,
-        radius=radius,
-        cap=cap,
-        beacon_seed=beacon_seed,
+source=source,
+radius=radius,
+cap=cap,
+beacon_seed=beacon_seed,
+
     )
 
-    response = await client.get_async_httpx_client().request(**kwargs)
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
 
     return _build_response(client=client, response=response)
-
 
 async def asyncio(
     *,
@@ -232,8 +265,9 @@ async def asyncio(
     radius: float | Unset = 2.0,
     cap: int | Unset = 200,
     beacon_seed: int | Unset = 0,
+
 ) -> ErrorOut | FigureOut | None:
-    """Fig. 5 computed now over the matching successful episodes
+    """ Fig. 5 computed now over the matching successful episodes
 
     Args:
         player (None | str | Unset):
@@ -248,15 +282,15 @@ async def asyncio(
 
     Returns:
         ErrorOut | FigureOut
-    """
+     """
 
-    return (
-        await asyncio_detailed(
-            client=client,
-            player=player,
-            source=source,
-            radius=radius,
-            cap=cap,
-            beacon_seed=beacon_seed,
-        )
-    ).parsed
+
+    return (await asyncio_detailed(
+        client=client,
+player=player,
+source=source,
+radius=radius,
+cap=cap,
+beacon_seed=beacon_seed,
+
+    )).parsed

@@ -1,15 +1,19 @@
 from http import HTTPStatus
-from typing import Any
+from typing import Any, cast
 from urllib.parse import quote
 
 import httpx
 
-from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
 from ...models.dashboard_run_curves_what import DashboardRunCurvesWhat
 from ...models.error_out import ErrorOut
 from ...models.figure_out import FigureOut
-from ...types import UNSET, Response, Unset
+from ...types import UNSET, Unset
+from typing import cast
+
 
 
 def _get_kwargs(
@@ -18,7 +22,11 @@ def _get_kwargs(
     condition: list[str] | None | Unset = UNSET,
     log: bool | Unset = True,
     what: DashboardRunCurvesWhat | Unset = DashboardRunCurvesWhat.RETURN,
+
 ) -> dict[str, Any]:
+    
+
+    
 
     params: dict[str, Any] = {}
 
@@ -27,6 +35,7 @@ def _get_kwargs(
         json_condition = UNSET
     elif isinstance(condition, list):
         json_condition = condition
+
 
     else:
         json_condition = condition
@@ -40,52 +49,68 @@ def _get_kwargs(
 
     params["what"] = json_what
 
+
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
 
     _kwargs: dict[str, Any] = {
         "method": "get",
-        "url": "/api/figures/run/{run_id}/curves".format(
-            run_id=quote(str(run_id), safe=""),
-        ),
+        "url": "/api/figures/run/{run_id}/curves".format(run_id=quote(str(run_id), safe=""),),
         "params": params,
     }
 
+
     return _kwargs
+
 
 
 def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorOut | FigureOut | None:
     if response.status_code == 200:
         response_200 = FigureOut.from_dict(response.json())
 
+
+
         return response_200
 
     if response.status_code == 401:
         response_401 = ErrorOut.from_dict(response.json())
+
+
 
         return response_401
 
     if response.status_code == 403:
         response_403 = ErrorOut.from_dict(response.json())
 
+
+
         return response_403
 
     if response.status_code == 404:
         response_404 = ErrorOut.from_dict(response.json())
+
+
 
         return response_404
 
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
 
+
+
         return response_422
 
     if response.status_code == 500:
         response_500 = ErrorOut.from_dict(response.json())
 
+
+
         return response_500
 
     if response.status_code == 503:
         response_503 = ErrorOut.from_dict(response.json())
+
+
 
         return response_503
 
@@ -95,9 +120,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return None
 
 
-def _build_response(
-    *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[ErrorOut | FigureOut]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[ErrorOut | FigureOut]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -113,8 +136,9 @@ def sync_detailed(
     condition: list[str] | None | Unset = UNSET,
     log: bool | Unset = True,
     what: DashboardRunCurvesWhat | Unset = DashboardRunCurvesWhat.RETURN,
+
 ) -> Response[ErrorOut | FigureOut]:
-    """Figs. 6/7: learning curves (or steps) per condition
+    """ Figs. 6/7: learning curves (or steps) per condition
 
     Args:
         run_id (str):
@@ -128,13 +152,15 @@ def sync_detailed(
 
     Returns:
         Response[ErrorOut | FigureOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         run_id=run_id,
-        condition=condition,
-        log=log,
-        what=what,
+condition=condition,
+log=log,
+what=what,
+
     )
 
     response = client.get_httpx_client().request(
@@ -143,7 +169,6 @@ def sync_detailed(
 
     return _build_response(client=client, response=response)
 
-
 def sync(
     run_id: str,
     *,
@@ -151,8 +176,9 @@ def sync(
     condition: list[str] | None | Unset = UNSET,
     log: bool | Unset = True,
     what: DashboardRunCurvesWhat | Unset = DashboardRunCurvesWhat.RETURN,
+
 ) -> ErrorOut | FigureOut | None:
-    """Figs. 6/7: learning curves (or steps) per condition
+    """ Figs. 6/7: learning curves (or steps) per condition
 
     Args:
         run_id (str):
@@ -166,16 +192,17 @@ def sync(
 
     Returns:
         ErrorOut | FigureOut
-    """
+     """
+
 
     return sync_detailed(
         run_id=run_id,
-        client=client,
-        condition=condition,
-        log=log,
-        what=what,
-    ).parsed
+client=client,
+condition=condition,
+log=log,
+what=what,
 
+    ).parsed
 
 async def asyncio_detailed(
     run_id: str,
@@ -184,8 +211,9 @@ async def asyncio_detailed(
     condition: list[str] | None | Unset = UNSET,
     log: bool | Unset = True,
     what: DashboardRunCurvesWhat | Unset = DashboardRunCurvesWhat.RETURN,
+
 ) -> Response[ErrorOut | FigureOut]:
-    """Figs. 6/7: learning curves (or steps) per condition
+    """ Figs. 6/7: learning curves (or steps) per condition
 
     Args:
         run_id (str):
@@ -199,19 +227,22 @@ async def asyncio_detailed(
 
     Returns:
         Response[ErrorOut | FigureOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         run_id=run_id,
-        condition=condition,
-        log=log,
-        what=what,
+condition=condition,
+log=log,
+what=what,
+
     )
 
-    response = await client.get_async_httpx_client().request(**kwargs)
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
 
     return _build_response(client=client, response=response)
-
 
 async def asyncio(
     run_id: str,
@@ -220,8 +251,9 @@ async def asyncio(
     condition: list[str] | None | Unset = UNSET,
     log: bool | Unset = True,
     what: DashboardRunCurvesWhat | Unset = DashboardRunCurvesWhat.RETURN,
+
 ) -> ErrorOut | FigureOut | None:
-    """Figs. 6/7: learning curves (or steps) per condition
+    """ Figs. 6/7: learning curves (or steps) per condition
 
     Args:
         run_id (str):
@@ -235,14 +267,14 @@ async def asyncio(
 
     Returns:
         ErrorOut | FigureOut
-    """
+     """
 
-    return (
-        await asyncio_detailed(
-            run_id=run_id,
-            client=client,
-            condition=condition,
-            log=log,
-            what=what,
-        )
-    ).parsed
+
+    return (await asyncio_detailed(
+        run_id=run_id,
+client=client,
+condition=condition,
+log=log,
+what=what,
+
+    )).parsed

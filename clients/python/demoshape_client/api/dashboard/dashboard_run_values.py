@@ -1,15 +1,19 @@
 from http import HTTPStatus
-from typing import Any
+from typing import Any, cast
 from urllib.parse import quote
 
 import httpx
 
-from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
 from ...models.dashboard_run_values_which import DashboardRunValuesWhich
 from ...models.error_out import ErrorOut
 from ...models.figure_out import FigureOut
-from ...types import UNSET, Response, Unset
+from ...types import UNSET, Unset
+from typing import cast
+
 
 
 def _get_kwargs(
@@ -17,7 +21,11 @@ def _get_kwargs(
     *,
     condition: None | str | Unset = UNSET,
     which: DashboardRunValuesWhich | Unset = DashboardRunValuesWhich.STATE_VALUE,
+
 ) -> dict[str, Any]:
+    
+
+    
 
     params: dict[str, Any] = {}
 
@@ -34,52 +42,68 @@ def _get_kwargs(
 
     params["which"] = json_which
 
+
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
 
     _kwargs: dict[str, Any] = {
         "method": "get",
-        "url": "/api/figures/run/{run_id}/values".format(
-            run_id=quote(str(run_id), safe=""),
-        ),
+        "url": "/api/figures/run/{run_id}/values".format(run_id=quote(str(run_id), safe=""),),
         "params": params,
     }
 
+
     return _kwargs
+
 
 
 def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorOut | FigureOut | None:
     if response.status_code == 200:
         response_200 = FigureOut.from_dict(response.json())
 
+
+
         return response_200
 
     if response.status_code == 401:
         response_401 = ErrorOut.from_dict(response.json())
+
+
 
         return response_401
 
     if response.status_code == 403:
         response_403 = ErrorOut.from_dict(response.json())
 
+
+
         return response_403
 
     if response.status_code == 404:
         response_404 = ErrorOut.from_dict(response.json())
+
+
 
         return response_404
 
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
 
+
+
         return response_422
 
     if response.status_code == 500:
         response_500 = ErrorOut.from_dict(response.json())
 
+
+
         return response_500
 
     if response.status_code == 503:
         response_503 = ErrorOut.from_dict(response.json())
+
+
 
         return response_503
 
@@ -89,9 +113,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return None
 
 
-def _build_response(
-    *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[ErrorOut | FigureOut]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[ErrorOut | FigureOut]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -106,8 +128,9 @@ def sync_detailed(
     client: AuthenticatedClient,
     condition: None | str | Unset = UNSET,
     which: DashboardRunValuesWhich | Unset = DashboardRunValuesWhich.STATE_VALUE,
+
 ) -> Response[ErrorOut | FigureOut]:
-    """A condition's learnt max Q, or the V it started from
+    """ A condition's learnt max Q, or the V it started from
 
     Args:
         run_id (str):
@@ -120,12 +143,14 @@ def sync_detailed(
 
     Returns:
         Response[ErrorOut | FigureOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         run_id=run_id,
-        condition=condition,
-        which=which,
+condition=condition,
+which=which,
+
     )
 
     response = client.get_httpx_client().request(
@@ -134,15 +159,15 @@ def sync_detailed(
 
     return _build_response(client=client, response=response)
 
-
 def sync(
     run_id: str,
     *,
     client: AuthenticatedClient,
     condition: None | str | Unset = UNSET,
     which: DashboardRunValuesWhich | Unset = DashboardRunValuesWhich.STATE_VALUE,
+
 ) -> ErrorOut | FigureOut | None:
-    """A condition's learnt max Q, or the V it started from
+    """ A condition's learnt max Q, or the V it started from
 
     Args:
         run_id (str):
@@ -155,15 +180,16 @@ def sync(
 
     Returns:
         ErrorOut | FigureOut
-    """
+     """
+
 
     return sync_detailed(
         run_id=run_id,
-        client=client,
-        condition=condition,
-        which=which,
-    ).parsed
+client=client,
+condition=condition,
+which=which,
 
+    ).parsed
 
 async def asyncio_detailed(
     run_id: str,
@@ -171,8 +197,9 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     condition: None | str | Unset = UNSET,
     which: DashboardRunValuesWhich | Unset = DashboardRunValuesWhich.STATE_VALUE,
+
 ) -> Response[ErrorOut | FigureOut]:
-    """A condition's learnt max Q, or the V it started from
+    """ A condition's learnt max Q, or the V it started from
 
     Args:
         run_id (str):
@@ -185,18 +212,21 @@ async def asyncio_detailed(
 
     Returns:
         Response[ErrorOut | FigureOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         run_id=run_id,
-        condition=condition,
-        which=which,
+condition=condition,
+which=which,
+
     )
 
-    response = await client.get_async_httpx_client().request(**kwargs)
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
 
     return _build_response(client=client, response=response)
-
 
 async def asyncio(
     run_id: str,
@@ -204,8 +234,9 @@ async def asyncio(
     client: AuthenticatedClient,
     condition: None | str | Unset = UNSET,
     which: DashboardRunValuesWhich | Unset = DashboardRunValuesWhich.STATE_VALUE,
+
 ) -> ErrorOut | FigureOut | None:
-    """A condition's learnt max Q, or the V it started from
+    """ A condition's learnt max Q, or the V it started from
 
     Args:
         run_id (str):
@@ -218,13 +249,13 @@ async def asyncio(
 
     Returns:
         ErrorOut | FigureOut
-    """
+     """
 
-    return (
-        await asyncio_detailed(
-            run_id=run_id,
-            client=client,
-            condition=condition,
-            which=which,
-        )
-    ).parsed
+
+    return (await asyncio_detailed(
+        run_id=run_id,
+client=client,
+condition=condition,
+which=which,
+
+    )).parsed

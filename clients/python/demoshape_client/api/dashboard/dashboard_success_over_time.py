@@ -1,23 +1,30 @@
 from http import HTTPStatus
-from typing import Any
+from typing import Any, cast
+from urllib.parse import quote
 
 import httpx
 
-from ... import errors
 from ...client import AuthenticatedClient, Client
-from ...models.dashboard_success_over_time_source_type_0 import (
-    DashboardSuccessOverTimeSourceType0,
-)
+from ...types import Response, UNSET
+from ... import errors
+
+from ...models.dashboard_success_over_time_source_type_0 import DashboardSuccessOverTimeSourceType0
 from ...models.error_out import ErrorOut
 from ...models.figure_out import FigureOut
-from ...types import UNSET, Response, Unset
+from ...types import UNSET, Unset
+from typing import cast
+
 
 
 def _get_kwargs(
     *,
     bins: int | Unset = 24,
     source: DashboardSuccessOverTimeSourceType0 | None | Unset = UNSET,
+
 ) -> dict[str, Any]:
+    
+
+    
 
     params: dict[str, Any] = {}
 
@@ -32,7 +39,9 @@ def _get_kwargs(
         json_source = source
     params["source"] = json_source
 
+
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
 
     _kwargs: dict[str, Any] = {
         "method": "get",
@@ -40,42 +49,58 @@ def _get_kwargs(
         "params": params,
     }
 
+
     return _kwargs
+
 
 
 def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorOut | FigureOut | None:
     if response.status_code == 200:
         response_200 = FigureOut.from_dict(response.json())
 
+
+
         return response_200
 
     if response.status_code == 401:
         response_401 = ErrorOut.from_dict(response.json())
+
+
 
         return response_401
 
     if response.status_code == 403:
         response_403 = ErrorOut.from_dict(response.json())
 
+
+
         return response_403
 
     if response.status_code == 404:
         response_404 = ErrorOut.from_dict(response.json())
+
+
 
         return response_404
 
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
 
+
+
         return response_422
 
     if response.status_code == 500:
         response_500 = ErrorOut.from_dict(response.json())
 
+
+
         return response_500
 
     if response.status_code == 503:
         response_503 = ErrorOut.from_dict(response.json())
+
+
 
         return response_503
 
@@ -85,9 +110,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return None
 
 
-def _build_response(
-    *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[ErrorOut | FigureOut]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[ErrorOut | FigureOut]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -101,8 +124,9 @@ def sync_detailed(
     client: AuthenticatedClient,
     bins: int | Unset = 24,
     source: DashboardSuccessOverTimeSourceType0 | None | Unset = UNSET,
+
 ) -> Response[ErrorOut | FigureOut]:
-    """Success rate of the episodes over time
+    """ Success rate of the episodes over time
 
     Args:
         bins (int | Unset):  Default: 24.
@@ -114,11 +138,13 @@ def sync_detailed(
 
     Returns:
         Response[ErrorOut | FigureOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         bins=bins,
-        source=source,
+source=source,
+
     )
 
     response = client.get_httpx_client().request(
@@ -127,14 +153,14 @@ def sync_detailed(
 
     return _build_response(client=client, response=response)
 
-
 def sync(
     *,
     client: AuthenticatedClient,
     bins: int | Unset = 24,
     source: DashboardSuccessOverTimeSourceType0 | None | Unset = UNSET,
+
 ) -> ErrorOut | FigureOut | None:
-    """Success rate of the episodes over time
+    """ Success rate of the episodes over time
 
     Args:
         bins (int | Unset):  Default: 24.
@@ -146,22 +172,24 @@ def sync(
 
     Returns:
         ErrorOut | FigureOut
-    """
+     """
+
 
     return sync_detailed(
         client=client,
-        bins=bins,
-        source=source,
-    ).parsed
+bins=bins,
+source=source,
 
+    ).parsed
 
 async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     bins: int | Unset = 24,
     source: DashboardSuccessOverTimeSourceType0 | None | Unset = UNSET,
+
 ) -> Response[ErrorOut | FigureOut]:
-    """Success rate of the episodes over time
+    """ Success rate of the episodes over time
 
     Args:
         bins (int | Unset):  Default: 24.
@@ -173,25 +201,29 @@ async def asyncio_detailed(
 
     Returns:
         Response[ErrorOut | FigureOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         bins=bins,
-        source=source,
+source=source,
+
     )
 
-    response = await client.get_async_httpx_client().request(**kwargs)
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
 
     return _build_response(client=client, response=response)
-
 
 async def asyncio(
     *,
     client: AuthenticatedClient,
     bins: int | Unset = 24,
     source: DashboardSuccessOverTimeSourceType0 | None | Unset = UNSET,
+
 ) -> ErrorOut | FigureOut | None:
-    """Success rate of the episodes over time
+    """ Success rate of the episodes over time
 
     Args:
         bins (int | Unset):  Default: 24.
@@ -203,12 +235,12 @@ async def asyncio(
 
     Returns:
         ErrorOut | FigureOut
-    """
+     """
 
-    return (
-        await asyncio_detailed(
-            client=client,
-            bins=bins,
-            source=source,
-        )
-    ).parsed
+
+    return (await asyncio_detailed(
+        client=client,
+bins=bins,
+source=source,
+
+    )).parsed

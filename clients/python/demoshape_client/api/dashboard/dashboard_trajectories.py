@@ -1,16 +1,19 @@
 from http import HTTPStatus
-from typing import Any
+from typing import Any, cast
+from urllib.parse import quote
 
 import httpx
 
-from ... import errors
 from ...client import AuthenticatedClient, Client
-from ...models.dashboard_trajectories_source_type_0 import (
-    DashboardTrajectoriesSourceType0,
-)
+from ...types import Response, UNSET
+from ... import errors
+
+from ...models.dashboard_trajectories_source_type_0 import DashboardTrajectoriesSourceType0
 from ...models.error_out import ErrorOut
 from ...models.figure_out import FigureOut
-from ...types import UNSET, Response, Unset
+from ...types import UNSET, Unset
+from typing import cast
+
 
 
 def _get_kwargs(
@@ -19,7 +22,11 @@ def _get_kwargs(
     source: DashboardTrajectoriesSourceType0 | None | Unset = UNSET,
     success: bool | None | Unset = UNSET,
     limit: int | Unset = 30,
+
 ) -> dict[str, Any]:
+    
+
+    
 
     params: dict[str, Any] = {}
 
@@ -48,7 +55,9 @@ def _get_kwargs(
 
     params["limit"] = limit
 
+
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
 
     _kwargs: dict[str, Any] = {
         "method": "get",
@@ -56,42 +65,58 @@ def _get_kwargs(
         "params": params,
     }
 
+
     return _kwargs
+
 
 
 def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorOut | FigureOut | None:
     if response.status_code == 200:
         response_200 = FigureOut.from_dict(response.json())
 
+
+
         return response_200
 
     if response.status_code == 401:
         response_401 = ErrorOut.from_dict(response.json())
+
+
 
         return response_401
 
     if response.status_code == 403:
         response_403 = ErrorOut.from_dict(response.json())
 
+
+
         return response_403
 
     if response.status_code == 404:
         response_404 = ErrorOut.from_dict(response.json())
+
+
 
         return response_404
 
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
 
+
+
         return response_422
 
     if response.status_code == 500:
         response_500 = ErrorOut.from_dict(response.json())
 
+
+
         return response_500
 
     if response.status_code == 503:
         response_503 = ErrorOut.from_dict(response.json())
+
+
 
         return response_503
 
@@ -101,9 +126,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return None
 
 
-def _build_response(
-    *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[ErrorOut | FigureOut]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[ErrorOut | FigureOut]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -119,8 +142,9 @@ def sync_detailed(
     source: DashboardTrajectoriesSourceType0 | None | Unset = UNSET,
     success: bool | None | Unset = UNSET,
     limit: int | Unset = 30,
+
 ) -> Response[ErrorOut | FigureOut]:
-    """Fig. 4: the latest matching demonstrations
+    """ Fig. 4: the latest matching demonstrations
 
     Args:
         player (None | str | Unset):
@@ -134,13 +158,15 @@ def sync_detailed(
 
     Returns:
         Response[ErrorOut | FigureOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         player=player,
-        source=source,
-        success=success,
-        limit=limit,
+source=source,
+success=success,
+limit=limit,
+
     )
 
     response = client.get_httpx_client().request(
@@ -149,7 +175,6 @@ def sync_detailed(
 
     return _build_response(client=client, response=response)
 
-
 def sync(
     *,
     client: AuthenticatedClient,
@@ -157,8 +182,9 @@ def sync(
     source: DashboardTrajectoriesSourceType0 | None | Unset = UNSET,
     success: bool | None | Unset = UNSET,
     limit: int | Unset = 30,
+
 ) -> ErrorOut | FigureOut | None:
-    """Fig. 4: the latest matching demonstrations
+    """ Fig. 4: the latest matching demonstrations
 
     Args:
         player (None | str | Unset):
@@ -172,16 +198,17 @@ def sync(
 
     Returns:
         ErrorOut | FigureOut
-    """
+     """
+
 
     return sync_detailed(
         client=client,
-        player=player,
-        source=source,
-        success=success,
-        limit=limit,
-    ).parsed
+player=player,
+source=source,
+success=success,
+limit=limit,
 
+    ).parsed
 
 async def asyncio_detailed(
     *,
@@ -190,8 +217,9 @@ async def asyncio_detailed(
     source: DashboardTrajectoriesSourceType0 | None | Unset = UNSET,
     success: bool | None | Unset = UNSET,
     limit: int | Unset = 30,
+
 ) -> Response[ErrorOut | FigureOut]:
-    """Fig. 4: the latest matching demonstrations
+    """ Fig. 4: the latest matching demonstrations
 
     Args:
         player (None | str | Unset):
@@ -205,19 +233,22 @@ async def asyncio_detailed(
 
     Returns:
         Response[ErrorOut | FigureOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         player=player,
-        source=source,
-        success=success,
-        limit=limit,
+source=source,
+success=success,
+limit=limit,
+
     )
 
-    response = await client.get_async_httpx_client().request(**kwargs)
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
 
     return _build_response(client=client, response=response)
-
 
 async def asyncio(
     *,
@@ -226,8 +257,9 @@ async def asyncio(
     source: DashboardTrajectoriesSourceType0 | None | Unset = UNSET,
     success: bool | None | Unset = UNSET,
     limit: int | Unset = 30,
+
 ) -> ErrorOut | FigureOut | None:
-    """Fig. 4: the latest matching demonstrations
+    """ Fig. 4: the latest matching demonstrations
 
     Args:
         player (None | str | Unset):
@@ -241,14 +273,14 @@ async def asyncio(
 
     Returns:
         ErrorOut | FigureOut
-    """
+     """
 
-    return (
-        await asyncio_detailed(
-            client=client,
-            player=player,
-            source=source,
-            success=success,
-            limit=limit,
-        )
-    ).parsed
+
+    return (await asyncio_detailed(
+        client=client,
+player=player,
+source=source,
+success=success,
+limit=limit,
+
+    )).parsed

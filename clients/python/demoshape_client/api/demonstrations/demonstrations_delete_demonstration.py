@@ -1,63 +1,86 @@
 from http import HTTPStatus
-from typing import Any
+from typing import Any, cast
 from urllib.parse import quote
 
 import httpx
 
-from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
 from ...models.deleted import Deleted
 from ...models.error_out import ErrorOut
-from ...types import Response
+from typing import cast
+
 
 
 def _get_kwargs(
     episode_id: str,
+
 ) -> dict[str, Any]:
+    
+
+    
+
+    
 
     _kwargs: dict[str, Any] = {
         "method": "delete",
-        "url": "/api/demonstrations/{episode_id}".format(
-            episode_id=quote(str(episode_id), safe=""),
-        ),
+        "url": "/api/demonstrations/{episode_id}".format(episode_id=quote(str(episode_id), safe=""),),
     }
 
+
     return _kwargs
+
 
 
 def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Deleted | ErrorOut | None:
     if response.status_code == 200:
         response_200 = Deleted.from_dict(response.json())
 
+
+
         return response_200
 
     if response.status_code == 401:
         response_401 = ErrorOut.from_dict(response.json())
+
+
 
         return response_401
 
     if response.status_code == 403:
         response_403 = ErrorOut.from_dict(response.json())
 
+
+
         return response_403
 
     if response.status_code == 404:
         response_404 = ErrorOut.from_dict(response.json())
+
+
 
         return response_404
 
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
 
+
+
         return response_422
 
     if response.status_code == 500:
         response_500 = ErrorOut.from_dict(response.json())
 
+
+
         return response_500
 
     if response.status_code == 503:
         response_503 = ErrorOut.from_dict(response.json())
+
+
 
         return response_503
 
@@ -80,8 +103,9 @@ def sync_detailed(
     episode_id: str,
     *,
     client: AuthenticatedClient,
+
 ) -> Response[Deleted | ErrorOut]:
-    """Delete Demonstration
+    """ Delete Demonstration
 
      Removes one stored episode (researcher only).
 
@@ -94,10 +118,12 @@ def sync_detailed(
 
     Returns:
         Response[Deleted | ErrorOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         episode_id=episode_id,
+
     )
 
     response = client.get_httpx_client().request(
@@ -106,13 +132,13 @@ def sync_detailed(
 
     return _build_response(client=client, response=response)
 
-
 def sync(
     episode_id: str,
     *,
     client: AuthenticatedClient,
+
 ) -> Deleted | ErrorOut | None:
-    """Delete Demonstration
+    """ Delete Demonstration
 
      Removes one stored episode (researcher only).
 
@@ -125,20 +151,22 @@ def sync(
 
     Returns:
         Deleted | ErrorOut
-    """
+     """
+
 
     return sync_detailed(
         episode_id=episode_id,
-        client=client,
-    ).parsed
+client=client,
 
+    ).parsed
 
 async def asyncio_detailed(
     episode_id: str,
     *,
     client: AuthenticatedClient,
+
 ) -> Response[Deleted | ErrorOut]:
-    """Delete Demonstration
+    """ Delete Demonstration
 
      Removes one stored episode (researcher only).
 
@@ -151,23 +179,27 @@ async def asyncio_detailed(
 
     Returns:
         Response[Deleted | ErrorOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         episode_id=episode_id,
+
     )
 
-    response = await client.get_async_httpx_client().request(**kwargs)
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
 
     return _build_response(client=client, response=response)
-
 
 async def asyncio(
     episode_id: str,
     *,
     client: AuthenticatedClient,
+
 ) -> Deleted | ErrorOut | None:
-    """Delete Demonstration
+    """ Delete Demonstration
 
      Removes one stored episode (researcher only).
 
@@ -180,11 +212,11 @@ async def asyncio(
 
     Returns:
         Deleted | ErrorOut
-    """
+     """
 
-    return (
-        await asyncio_detailed(
-            episode_id=episode_id,
-            client=client,
-        )
-    ).parsed
+
+    return (await asyncio_detailed(
+        episode_id=episode_id,
+client=client,
+
+    )).parsed

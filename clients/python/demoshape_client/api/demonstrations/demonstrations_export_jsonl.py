@@ -1,16 +1,19 @@
-import datetime
 from http import HTTPStatus
 from typing import Any, cast
+from urllib.parse import quote
 
 import httpx
 
-from ... import errors
 from ...client import AuthenticatedClient, Client
-from ...models.demonstrations_export_jsonl_source_type_0 import (
-    DemonstrationsExportJsonlSourceType0,
-)
+from ...types import Response, UNSET
+from ... import errors
+
+from ...models.demonstrations_export_jsonl_source_type_0 import DemonstrationsExportJsonlSourceType0
 from ...models.error_out import ErrorOut
-from ...types import UNSET, Response, Unset
+from ...types import UNSET, Unset
+from typing import cast
+import datetime
+
 
 
 def _get_kwargs(
@@ -22,7 +25,11 @@ def _get_kwargs(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+
 ) -> dict[str, Any]:
+    
+
+    
 
     params: dict[str, Any] = {}
 
@@ -81,7 +88,9 @@ def _get_kwargs(
         json_game_id = game_id
     params["game_id"] = json_game_id
 
+
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
 
     _kwargs: dict[str, Any] = {
         "method": "get",
@@ -89,7 +98,9 @@ def _get_kwargs(
         "params": params,
     }
 
+
     return _kwargs
+
 
 
 def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorOut | str | None:
@@ -100,15 +111,21 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
 
+
+
         return response_422
 
     if response.status_code == 500:
         response_500 = ErrorOut.from_dict(response.json())
 
+
+
         return response_500
 
     if response.status_code == 503:
         response_503 = ErrorOut.from_dict(response.json())
+
+
 
         return response_503
 
@@ -137,8 +154,9 @@ def sync_detailed(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+
 ) -> Response[ErrorOut | str]:
-    """Export Jsonl
+    """ Export Jsonl
 
      The matching episodes in the demonstrations JSON Lines format (``docs/formats.md``).
 
@@ -157,16 +175,18 @@ def sync_detailed(
 
     Returns:
         Response[ErrorOut | str]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         player=player,
-        success=success,
-        source=source,
-        since=since,
-        until=until,
-        min_length=min_length,
-        game_id=game_id,
+success=success,
+source=source,
+since=since,
+until=until,
+min_length=min_length,
+game_id=game_id,
+
     )
 
     response = client.get_httpx_client().request(
@@ -174,7 +194,6 @@ def sync_detailed(
     )
 
     return _build_response(client=client, response=response)
-
 
 def sync(
     *,
@@ -186,8 +205,9 @@ def sync(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+
 ) -> ErrorOut | str | None:
-    """Export Jsonl
+    """ Export Jsonl
 
      The matching episodes in the demonstrations JSON Lines format (``docs/formats.md``).
 
@@ -206,19 +226,20 @@ def sync(
 
     Returns:
         ErrorOut | str
-    """
+     """
+
 
     return sync_detailed(
         client=client,
-        player=player,
-        success=success,
-        source=source,
-        since=since,
-        until=until,
-        min_length=min_length,
-        game_id=game_id,
-    ).parsed
+player=player,
+success=success,
+source=source,
+since=since,
+until=until,
+min_length=min_length,
+game_id=game_id,
 
+    ).parsed
 
 async def asyncio_detailed(
     *,
@@ -230,8 +251,9 @@ async def asyncio_detailed(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+
 ) -> Response[ErrorOut | str]:
-    """Export Jsonl
+    """ Export Jsonl
 
      The matching episodes in the demonstrations JSON Lines format (``docs/formats.md``).
 
@@ -250,22 +272,25 @@ async def asyncio_detailed(
 
     Returns:
         Response[ErrorOut | str]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         player=player,
-        success=success,
-        source=source,
-        since=since,
-        until=until,
-        min_length=min_length,
-        game_id=game_id,
+success=success,
+source=source,
+since=since,
+until=until,
+min_length=min_length,
+game_id=game_id,
+
     )
 
-    response = await client.get_async_httpx_client().request(**kwargs)
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
 
     return _build_response(client=client, response=response)
-
 
 async def asyncio(
     *,
@@ -277,8 +302,9 @@ async def asyncio(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+
 ) -> ErrorOut | str | None:
-    """Export Jsonl
+    """ Export Jsonl
 
      The matching episodes in the demonstrations JSON Lines format (``docs/formats.md``).
 
@@ -297,17 +323,17 @@ async def asyncio(
 
     Returns:
         ErrorOut | str
-    """
+     """
 
-    return (
-        await asyncio_detailed(
-            client=client,
-            player=player,
-            success=success,
-            source=source,
-            since=since,
-            until=until,
-            min_length=min_length,
-            game_id=game_id,
-        )
-    ).parsed
+
+    return (await asyncio_detailed(
+        client=client,
+player=player,
+success=success,
+source=source,
+since=since,
+until=until,
+min_length=min_length,
+game_id=game_id,
+
+    )).parsed

@@ -1,17 +1,21 @@
-import datetime
 from http import HTTPStatus
-from io import BytesIO
-from typing import Any
+from typing import Any, cast
+from urllib.parse import quote
 
 import httpx
 
-from ... import errors
 from ...client import AuthenticatedClient, Client
-from ...models.demonstrations_export_npz_source_type_0 import (
-    DemonstrationsExportNpzSourceType0,
-)
+from ...types import Response, UNSET
+from ... import errors
+
+from ...models.demonstrations_export_npz_source_type_0 import DemonstrationsExportNpzSourceType0
 from ...models.error_out import ErrorOut
-from ...types import UNSET, File, Response, Unset
+from ...types import File, FileTypes
+from ...types import UNSET, Unset
+from io import BytesIO
+from typing import cast
+import datetime
+
 
 
 def _get_kwargs(
@@ -23,7 +27,11 @@ def _get_kwargs(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+
 ) -> dict[str, Any]:
+    
+
+    
 
     params: dict[str, Any] = {}
 
@@ -82,7 +90,9 @@ def _get_kwargs(
         json_game_id = game_id
     params["game_id"] = json_game_id
 
+
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
 
     _kwargs: dict[str, Any] = {
         "method": "get",
@@ -90,27 +100,39 @@ def _get_kwargs(
         "params": params,
     }
 
+
     return _kwargs
+
 
 
 def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorOut | File | None:
     if response.status_code == 200:
-        response_200 = File(payload=BytesIO(response.content))
+        response_200 = File(
+             payload = BytesIO(response.content)
+        )
+
+
 
         return response_200
 
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
 
+
+
         return response_422
 
     if response.status_code == 500:
         response_500 = ErrorOut.from_dict(response.json())
 
+
+
         return response_500
 
     if response.status_code == 503:
         response_503 = ErrorOut.from_dict(response.json())
+
+
 
         return response_503
 
@@ -139,8 +161,9 @@ def sync_detailed(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+
 ) -> Response[ErrorOut | File]:
-    """Export Npz
+    """ Export Npz
 
      The matching episodes as one NumPy ``.npz``: concatenated per-tick arrays and per-episode columns.
 
@@ -159,16 +182,18 @@ def sync_detailed(
 
     Returns:
         Response[ErrorOut | File]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         player=player,
-        success=success,
-        source=source,
-        since=since,
-        until=until,
-        min_length=min_length,
-        game_id=game_id,
+success=success,
+source=source,
+since=since,
+until=until,
+min_length=min_length,
+game_id=game_id,
+
     )
 
     response = client.get_httpx_client().request(
@@ -176,7 +201,6 @@ def sync_detailed(
     )
 
     return _build_response(client=client, response=response)
-
 
 def sync(
     *,
@@ -188,8 +212,9 @@ def sync(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+
 ) -> ErrorOut | File | None:
-    """Export Npz
+    """ Export Npz
 
      The matching episodes as one NumPy ``.npz``: concatenated per-tick arrays and per-episode columns.
 
@@ -208,19 +233,20 @@ def sync(
 
     Returns:
         ErrorOut | File
-    """
+     """
+
 
     return sync_detailed(
         client=client,
-        player=player,
-        success=success,
-        source=source,
-        since=since,
-        until=until,
-        min_length=min_length,
-        game_id=game_id,
-    ).parsed
+player=player,
+success=success,
+source=source,
+since=since,
+until=until,
+min_length=min_length,
+game_id=game_id,
 
+    ).parsed
 
 async def asyncio_detailed(
     *,
@@ -232,8 +258,9 @@ async def asyncio_detailed(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+
 ) -> Response[ErrorOut | File]:
-    """Export Npz
+    """ Export Npz
 
      The matching episodes as one NumPy ``.npz``: concatenated per-tick arrays and per-episode columns.
 
@@ -252,22 +279,25 @@ async def asyncio_detailed(
 
     Returns:
         Response[ErrorOut | File]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         player=player,
-        success=success,
-        source=source,
-        since=since,
-        until=until,
-        min_length=min_length,
-        game_id=game_id,
+success=success,
+source=source,
+since=since,
+until=until,
+min_length=min_length,
+game_id=game_id,
+
     )
 
-    response = await client.get_async_httpx_client().request(**kwargs)
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
 
     return _build_response(client=client, response=response)
-
 
 async def asyncio(
     *,
@@ -279,8 +309,9 @@ async def asyncio(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+
 ) -> ErrorOut | File | None:
-    """Export Npz
+    """ Export Npz
 
      The matching episodes as one NumPy ``.npz``: concatenated per-tick arrays and per-episode columns.
 
@@ -299,17 +330,17 @@ async def asyncio(
 
     Returns:
         ErrorOut | File
-    """
+     """
 
-    return (
-        await asyncio_detailed(
-            client=client,
-            player=player,
-            success=success,
-            source=source,
-            since=since,
-            until=until,
-            min_length=min_length,
-            game_id=game_id,
-        )
-    ).parsed
+
+    return (await asyncio_detailed(
+        client=client,
+player=player,
+success=success,
+source=source,
+since=since,
+until=until,
+min_length=min_length,
+game_id=game_id,
+
+    )).parsed

@@ -1,55 +1,72 @@
 from http import HTTPStatus
-from typing import Any
+from typing import Any, cast
 from urllib.parse import quote
 
 import httpx
 
-from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
 from ...models.demonstration_out import DemonstrationOut
 from ...models.error_out import ErrorOut
-from ...types import Response
+from typing import cast
+
 
 
 def _get_kwargs(
     episode_id: str,
+
 ) -> dict[str, Any]:
+    
+
+    
+
+    
 
     _kwargs: dict[str, Any] = {
         "method": "get",
-        "url": "/api/demonstrations/{episode_id}".format(
-            episode_id=quote(str(episode_id), safe=""),
-        ),
+        "url": "/api/demonstrations/{episode_id}".format(episode_id=quote(str(episode_id), safe=""),),
     }
+
 
     return _kwargs
 
 
-def _parse_response(
-    *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> DemonstrationOut | ErrorOut | None:
+
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> DemonstrationOut | ErrorOut | None:
     if response.status_code == 200:
         response_200 = DemonstrationOut.from_dict(response.json())
+
+
 
         return response_200
 
     if response.status_code == 404:
         response_404 = ErrorOut.from_dict(response.json())
 
+
+
         return response_404
 
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
+
+
 
         return response_422
 
     if response.status_code == 500:
         response_500 = ErrorOut.from_dict(response.json())
 
+
+
         return response_500
 
     if response.status_code == 503:
         response_503 = ErrorOut.from_dict(response.json())
+
+
 
         return response_503
 
@@ -59,9 +76,7 @@ def _parse_response(
         return None
 
 
-def _build_response(
-    *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[DemonstrationOut | ErrorOut]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[DemonstrationOut | ErrorOut]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -74,8 +89,9 @@ def sync_detailed(
     episode_id: str,
     *,
     client: AuthenticatedClient | Client,
+
 ) -> Response[DemonstrationOut | ErrorOut]:
-    """Get Demonstration
+    """ Get Demonstration
 
      One episode with its game's seed and physics and its per-tick trajectory.
 
@@ -88,10 +104,12 @@ def sync_detailed(
 
     Returns:
         Response[DemonstrationOut | ErrorOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         episode_id=episode_id,
+
     )
 
     response = client.get_httpx_client().request(
@@ -100,13 +118,13 @@ def sync_detailed(
 
     return _build_response(client=client, response=response)
 
-
 def sync(
     episode_id: str,
     *,
     client: AuthenticatedClient | Client,
+
 ) -> DemonstrationOut | ErrorOut | None:
-    """Get Demonstration
+    """ Get Demonstration
 
      One episode with its game's seed and physics and its per-tick trajectory.
 
@@ -119,20 +137,22 @@ def sync(
 
     Returns:
         DemonstrationOut | ErrorOut
-    """
+     """
+
 
     return sync_detailed(
         episode_id=episode_id,
-        client=client,
-    ).parsed
+client=client,
 
+    ).parsed
 
 async def asyncio_detailed(
     episode_id: str,
     *,
     client: AuthenticatedClient | Client,
+
 ) -> Response[DemonstrationOut | ErrorOut]:
-    """Get Demonstration
+    """ Get Demonstration
 
      One episode with its game's seed and physics and its per-tick trajectory.
 
@@ -145,23 +165,27 @@ async def asyncio_detailed(
 
     Returns:
         Response[DemonstrationOut | ErrorOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         episode_id=episode_id,
+
     )
 
-    response = await client.get_async_httpx_client().request(**kwargs)
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
 
     return _build_response(client=client, response=response)
-
 
 async def asyncio(
     episode_id: str,
     *,
     client: AuthenticatedClient | Client,
+
 ) -> DemonstrationOut | ErrorOut | None:
-    """Get Demonstration
+    """ Get Demonstration
 
      One episode with its game's seed and physics and its per-tick trajectory.
 
@@ -174,11 +198,11 @@ async def asyncio(
 
     Returns:
         DemonstrationOut | ErrorOut
-    """
+     """
 
-    return (
-        await asyncio_detailed(
-            episode_id=episode_id,
-            client=client,
-        )
-    ).parsed
+
+    return (await asyncio_detailed(
+        episode_id=episode_id,
+client=client,
+
+    )).parsed

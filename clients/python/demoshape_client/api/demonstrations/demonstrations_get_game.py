@@ -1,53 +1,72 @@
 from http import HTTPStatus
-from typing import Any
+from typing import Any, cast
 from urllib.parse import quote
 
 import httpx
 
-from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
 from ...models.error_out import ErrorOut
 from ...models.game_out import GameOut
-from ...types import Response
+from typing import cast
+
 
 
 def _get_kwargs(
     game_id: str,
+
 ) -> dict[str, Any]:
+    
+
+    
+
+    
 
     _kwargs: dict[str, Any] = {
         "method": "get",
-        "url": "/api/games/{game_id}".format(
-            game_id=quote(str(game_id), safe=""),
-        ),
+        "url": "/api/games/{game_id}".format(game_id=quote(str(game_id), safe=""),),
     }
 
+
     return _kwargs
+
 
 
 def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorOut | GameOut | None:
     if response.status_code == 200:
         response_200 = GameOut.from_dict(response.json())
 
+
+
         return response_200
 
     if response.status_code == 404:
         response_404 = ErrorOut.from_dict(response.json())
+
+
 
         return response_404
 
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
 
+
+
         return response_422
 
     if response.status_code == 500:
         response_500 = ErrorOut.from_dict(response.json())
 
+
+
         return response_500
 
     if response.status_code == 503:
         response_503 = ErrorOut.from_dict(response.json())
+
+
 
         return response_503
 
@@ -70,8 +89,9 @@ def sync_detailed(
     game_id: str,
     *,
     client: AuthenticatedClient | Client,
+
 ) -> Response[ErrorOut | GameOut]:
-    """Get Game
+    """ Get Game
 
      A game's seed, physics, input log and how it ended.
 
@@ -84,10 +104,12 @@ def sync_detailed(
 
     Returns:
         Response[ErrorOut | GameOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         game_id=game_id,
+
     )
 
     response = client.get_httpx_client().request(
@@ -96,13 +118,13 @@ def sync_detailed(
 
     return _build_response(client=client, response=response)
 
-
 def sync(
     game_id: str,
     *,
     client: AuthenticatedClient | Client,
+
 ) -> ErrorOut | GameOut | None:
-    """Get Game
+    """ Get Game
 
      A game's seed, physics, input log and how it ended.
 
@@ -115,20 +137,22 @@ def sync(
 
     Returns:
         ErrorOut | GameOut
-    """
+     """
+
 
     return sync_detailed(
         game_id=game_id,
-        client=client,
-    ).parsed
+client=client,
 
+    ).parsed
 
 async def asyncio_detailed(
     game_id: str,
     *,
     client: AuthenticatedClient | Client,
+
 ) -> Response[ErrorOut | GameOut]:
-    """Get Game
+    """ Get Game
 
      A game's seed, physics, input log and how it ended.
 
@@ -141,23 +165,27 @@ async def asyncio_detailed(
 
     Returns:
         Response[ErrorOut | GameOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         game_id=game_id,
+
     )
 
-    response = await client.get_async_httpx_client().request(**kwargs)
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
 
     return _build_response(client=client, response=response)
-
 
 async def asyncio(
     game_id: str,
     *,
     client: AuthenticatedClient | Client,
+
 ) -> ErrorOut | GameOut | None:
-    """Get Game
+    """ Get Game
 
      A game's seed, physics, input log and how it ended.
 
@@ -170,11 +198,11 @@ async def asyncio(
 
     Returns:
         ErrorOut | GameOut
-    """
+     """
 
-    return (
-        await asyncio_detailed(
-            game_id=game_id,
-            client=client,
-        )
-    ).parsed
+
+    return (await asyncio_detailed(
+        game_id=game_id,
+client=client,
+
+    )).parsed

@@ -1,20 +1,32 @@
 from http import HTTPStatus
-from typing import Any
+from typing import Any, cast
+from urllib.parse import quote
 
 import httpx
 
-from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
 from ...models.error_out import ErrorOut
 from ...models.imported import Imported
-from ...types import File, Response
+from ...types import File, FileTypes
+from io import BytesIO
+from typing import cast
+
 
 
 def _get_kwargs(
     *,
     body: File,
+
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
+
+
+    
+
+    
 
     _kwargs: dict[str, Any] = {
         "method": "post",
@@ -28,44 +40,61 @@ def _get_kwargs(
     return _kwargs
 
 
+
 def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorOut | Imported | None:
     if response.status_code == 201:
         response_201 = Imported.from_dict(response.json())
+
+
 
         return response_201
 
     if response.status_code == 401:
         response_401 = ErrorOut.from_dict(response.json())
 
+
+
         return response_401
 
     if response.status_code == 403:
         response_403 = ErrorOut.from_dict(response.json())
+
+
 
         return response_403
 
     if response.status_code == 409:
         response_409 = ErrorOut.from_dict(response.json())
 
+
+
         return response_409
 
     if response.status_code == 413:
         response_413 = ErrorOut.from_dict(response.json())
+
+
 
         return response_413
 
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
 
+
+
         return response_422
 
     if response.status_code == 500:
         response_500 = ErrorOut.from_dict(response.json())
 
+
+
         return response_500
 
     if response.status_code == 503:
         response_503 = ErrorOut.from_dict(response.json())
+
+
 
         return response_503
 
@@ -88,8 +117,9 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: File,
+
 ) -> Response[ErrorOut | Imported]:
-    """Import Jsonl
+    """ Import Jsonl
 
      Demonstrations JSON Lines in the body. The whole file is validated first: a bad line gets a 422
     naming
@@ -104,10 +134,12 @@ def sync_detailed(
 
     Returns:
         Response[ErrorOut | Imported]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         body=body,
+
     )
 
     response = client.get_httpx_client().request(
@@ -116,13 +148,13 @@ def sync_detailed(
 
     return _build_response(client=client, response=response)
 
-
 def sync(
     *,
     client: AuthenticatedClient,
     body: File,
+
 ) -> ErrorOut | Imported | None:
-    """Import Jsonl
+    """ Import Jsonl
 
      Demonstrations JSON Lines in the body. The whole file is validated first: a bad line gets a 422
     naming
@@ -137,20 +169,22 @@ def sync(
 
     Returns:
         ErrorOut | Imported
-    """
+     """
+
 
     return sync_detailed(
         client=client,
-        body=body,
-    ).parsed
+body=body,
 
+    ).parsed
 
 async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: File,
+
 ) -> Response[ErrorOut | Imported]:
-    """Import Jsonl
+    """ Import Jsonl
 
      Demonstrations JSON Lines in the body. The whole file is validated first: a bad line gets a 422
     naming
@@ -165,23 +199,27 @@ async def asyncio_detailed(
 
     Returns:
         Response[ErrorOut | Imported]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         body=body,
+
     )
 
-    response = await client.get_async_httpx_client().request(**kwargs)
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
 
     return _build_response(client=client, response=response)
-
 
 async def asyncio(
     *,
     client: AuthenticatedClient,
     body: File,
+
 ) -> ErrorOut | Imported | None:
-    """Import Jsonl
+    """ Import Jsonl
 
      Demonstrations JSON Lines in the body. The whole file is validated first: a bad line gets a 422
     naming
@@ -196,11 +234,11 @@ async def asyncio(
 
     Returns:
         ErrorOut | Imported
-    """
+     """
 
-    return (
-        await asyncio_detailed(
-            client=client,
-            body=body,
-        )
-    ).parsed
+
+    return (await asyncio_detailed(
+        client=client,
+body=body,
+
+    )).parsed

@@ -1,17 +1,20 @@
-import datetime
 from http import HTTPStatus
-from typing import Any
+from typing import Any, cast
+from urllib.parse import quote
 
 import httpx
 
-from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
 from ...models.demonstration_page import DemonstrationPage
-from ...models.demonstrations_list_demonstrations_source_type_0 import (
-    DemonstrationsListDemonstrationsSourceType0,
-)
+from ...models.demonstrations_list_demonstrations_source_type_0 import DemonstrationsListDemonstrationsSourceType0
 from ...models.error_out import ErrorOut
-from ...types import UNSET, Response, Unset
+from ...types import UNSET, Unset
+from typing import cast
+import datetime
+
 
 
 def _get_kwargs(
@@ -25,7 +28,11 @@ def _get_kwargs(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+
 ) -> dict[str, Any]:
+    
+
+    
 
     params: dict[str, Any] = {}
 
@@ -88,7 +95,9 @@ def _get_kwargs(
         json_game_id = game_id
     params["game_id"] = json_game_id
 
+
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
 
     _kwargs: dict[str, Any] = {
         "method": "get",
@@ -96,29 +105,37 @@ def _get_kwargs(
         "params": params,
     }
 
+
     return _kwargs
 
 
-def _parse_response(
-    *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> DemonstrationPage | ErrorOut | None:
+
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> DemonstrationPage | ErrorOut | None:
     if response.status_code == 200:
         response_200 = DemonstrationPage.from_dict(response.json())
+
+
 
         return response_200
 
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
 
+
+
         return response_422
 
     if response.status_code == 500:
         response_500 = ErrorOut.from_dict(response.json())
 
+
+
         return response_500
 
     if response.status_code == 503:
         response_503 = ErrorOut.from_dict(response.json())
+
+
 
         return response_503
 
@@ -128,9 +145,7 @@ def _parse_response(
         return None
 
 
-def _build_response(
-    *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[DemonstrationPage | ErrorOut]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[DemonstrationPage | ErrorOut]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -151,8 +166,9 @@ def sync_detailed(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+
 ) -> Response[DemonstrationPage | ErrorOut]:
-    """List Demonstrations
+    """ List Demonstrations
 
      Stored episodes matching the filters, oldest first, one page at a time.
 
@@ -173,18 +189,20 @@ def sync_detailed(
 
     Returns:
         Response[DemonstrationPage | ErrorOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         limit=limit,
-        offset=offset,
-        player=player,
-        success=success,
-        source=source,
-        since=since,
-        until=until,
-        min_length=min_length,
-        game_id=game_id,
+offset=offset,
+player=player,
+success=success,
+source=source,
+since=since,
+until=until,
+min_length=min_length,
+game_id=game_id,
+
     )
 
     response = client.get_httpx_client().request(
@@ -192,7 +210,6 @@ def sync_detailed(
     )
 
     return _build_response(client=client, response=response)
-
 
 def sync(
     *,
@@ -206,8 +223,9 @@ def sync(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+
 ) -> DemonstrationPage | ErrorOut | None:
-    """List Demonstrations
+    """ List Demonstrations
 
      Stored episodes matching the filters, oldest first, one page at a time.
 
@@ -228,21 +246,22 @@ def sync(
 
     Returns:
         DemonstrationPage | ErrorOut
-    """
+     """
+
 
     return sync_detailed(
         client=client,
-        limit=limit,
-        offset=offset,
-        player=player,
-        success=success,
-        source=source,
-        since=since,
-        until=until,
-        min_length=min_length,
-        game_id=game_id,
-    ).parsed
+limit=limit,
+offset=offset,
+player=player,
+success=success,
+source=source,
+since=since,
+until=until,
+min_length=min_length,
+game_id=game_id,
 
+    ).parsed
 
 async def asyncio_detailed(
     *,
@@ -256,8 +275,9 @@ async def asyncio_detailed(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+
 ) -> Response[DemonstrationPage | ErrorOut]:
-    """List Demonstrations
+    """ List Demonstrations
 
      Stored episodes matching the filters, oldest first, one page at a time.
 
@@ -278,24 +298,27 @@ async def asyncio_detailed(
 
     Returns:
         Response[DemonstrationPage | ErrorOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         limit=limit,
-        offset=offset,
-        player=player,
-        success=success,
-        source=source,
-        since=since,
-        until=until,
-        min_length=min_length,
-        game_id=game_id,
+offset=offset,
+player=player,
+success=success,
+source=source,
+since=since,
+until=until,
+min_length=min_length,
+game_id=game_id,
+
     )
 
-    response = await client.get_async_httpx_client().request(**kwargs)
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
 
     return _build_response(client=client, response=response)
-
 
 async def asyncio(
     *,
@@ -309,8 +332,9 @@ async def asyncio(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+
 ) -> DemonstrationPage | ErrorOut | None:
-    """List Demonstrations
+    """ List Demonstrations
 
      Stored episodes matching the filters, oldest first, one page at a time.
 
@@ -331,19 +355,19 @@ async def asyncio(
 
     Returns:
         DemonstrationPage | ErrorOut
-    """
+     """
 
-    return (
-        await asyncio_detailed(
-            client=client,
-            limit=limit,
-            offset=offset,
-            player=player,
-            success=success,
-            source=source,
-            since=since,
-            until=until,
-            min_length=min_length,
-            game_id=game_id,
-        )
-    ).parsed
+
+    return (await asyncio_detailed(
+        client=client,
+limit=limit,
+offset=offset,
+player=player,
+success=success,
+source=source,
+since=since,
+until=until,
+min_length=min_length,
+game_id=game_id,
+
+    )).parsed

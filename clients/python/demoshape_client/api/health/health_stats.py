@@ -1,43 +1,64 @@
 from http import HTTPStatus
-from typing import Any
+from typing import Any, cast
+from urllib.parse import quote
 
 import httpx
 
-from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
 from ...models.error_out import ErrorOut
 from ...models.stats_out import StatsOut
-from ...types import Response
+from typing import cast
 
 
-def _get_kwargs() -> dict[str, Any]:
+
+def _get_kwargs(
+    
+) -> dict[str, Any]:
+    
+
+    
+
+    
 
     _kwargs: dict[str, Any] = {
         "method": "get",
         "url": "/api/stats",
     }
 
+
     return _kwargs
+
 
 
 def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorOut | StatsOut | None:
     if response.status_code == 200:
         response_200 = StatsOut.from_dict(response.json())
 
+
+
         return response_200
 
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
+
+
 
         return response_422
 
     if response.status_code == 500:
         response_500 = ErrorOut.from_dict(response.json())
 
+
+
         return response_500
 
     if response.status_code == 503:
         response_503 = ErrorOut.from_dict(response.json())
+
+
 
         return response_503
 
@@ -59,8 +80,9 @@ def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 def sync_detailed(
     *,
     client: AuthenticatedClient | Client,
+
 ) -> Response[ErrorOut | StatsOut]:
-    """Stats
+    """ Stats
 
      Counts of players, sessions, games and episodes, and the success rate of episodes.
 
@@ -70,9 +92,12 @@ def sync_detailed(
 
     Returns:
         Response[ErrorOut | StatsOut]
-    """
+     """
 
-    kwargs = _get_kwargs()
+
+    kwargs = _get_kwargs(
+        
+    )
 
     response = client.get_httpx_client().request(
         **kwargs,
@@ -80,12 +105,12 @@ def sync_detailed(
 
     return _build_response(client=client, response=response)
 
-
 def sync(
     *,
     client: AuthenticatedClient | Client,
+
 ) -> ErrorOut | StatsOut | None:
-    """Stats
+    """ Stats
 
      Counts of players, sessions, games and episodes, and the success rate of episodes.
 
@@ -95,18 +120,20 @@ def sync(
 
     Returns:
         ErrorOut | StatsOut
-    """
+     """
+
 
     return sync_detailed(
         client=client,
-    ).parsed
 
+    ).parsed
 
 async def asyncio_detailed(
     *,
     client: AuthenticatedClient | Client,
+
 ) -> Response[ErrorOut | StatsOut]:
-    """Stats
+    """ Stats
 
      Counts of players, sessions, games and episodes, and the success rate of episodes.
 
@@ -116,20 +143,25 @@ async def asyncio_detailed(
 
     Returns:
         Response[ErrorOut | StatsOut]
-    """
+     """
 
-    kwargs = _get_kwargs()
 
-    response = await client.get_async_httpx_client().request(**kwargs)
+    kwargs = _get_kwargs(
+        
+    )
+
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
 
     return _build_response(client=client, response=response)
-
 
 async def asyncio(
     *,
     client: AuthenticatedClient | Client,
+
 ) -> ErrorOut | StatsOut | None:
-    """Stats
+    """ Stats
 
      Counts of players, sessions, games and episodes, and the success rate of episodes.
 
@@ -139,10 +171,10 @@ async def asyncio(
 
     Returns:
         ErrorOut | StatsOut
-    """
+     """
 
-    return (
-        await asyncio_detailed(
-            client=client,
-        )
-    ).parsed
+
+    return (await asyncio_detailed(
+        client=client,
+
+    )).parsed

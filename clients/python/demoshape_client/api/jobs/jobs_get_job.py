@@ -1,63 +1,86 @@
 from http import HTTPStatus
-from typing import Any
+from typing import Any, cast
 from urllib.parse import quote
 
 import httpx
 
-from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
 from ...models.error_out import ErrorOut
 from ...models.job_out import JobOut
-from ...types import Response
+from typing import cast
+
 
 
 def _get_kwargs(
     job_id: str,
+
 ) -> dict[str, Any]:
+    
+
+    
+
+    
 
     _kwargs: dict[str, Any] = {
         "method": "get",
-        "url": "/api/jobs/{job_id}".format(
-            job_id=quote(str(job_id), safe=""),
-        ),
+        "url": "/api/jobs/{job_id}".format(job_id=quote(str(job_id), safe=""),),
     }
 
+
     return _kwargs
+
 
 
 def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorOut | JobOut | None:
     if response.status_code == 200:
         response_200 = JobOut.from_dict(response.json())
 
+
+
         return response_200
 
     if response.status_code == 401:
         response_401 = ErrorOut.from_dict(response.json())
+
+
 
         return response_401
 
     if response.status_code == 403:
         response_403 = ErrorOut.from_dict(response.json())
 
+
+
         return response_403
 
     if response.status_code == 404:
         response_404 = ErrorOut.from_dict(response.json())
+
+
 
         return response_404
 
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
 
+
+
         return response_422
 
     if response.status_code == 500:
         response_500 = ErrorOut.from_dict(response.json())
 
+
+
         return response_500
 
     if response.status_code == 503:
         response_503 = ErrorOut.from_dict(response.json())
+
+
 
         return response_503
 
@@ -80,8 +103,9 @@ def sync_detailed(
     job_id: str,
     *,
     client: AuthenticatedClient,
+
 ) -> Response[ErrorOut | JobOut]:
-    """A job's status, progress, time left, error and links
+    """ A job's status, progress, time left, error and links
 
     Args:
         job_id (str):
@@ -92,10 +116,12 @@ def sync_detailed(
 
     Returns:
         Response[ErrorOut | JobOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         job_id=job_id,
+
     )
 
     response = client.get_httpx_client().request(
@@ -104,13 +130,13 @@ def sync_detailed(
 
     return _build_response(client=client, response=response)
 
-
 def sync(
     job_id: str,
     *,
     client: AuthenticatedClient,
+
 ) -> ErrorOut | JobOut | None:
-    """A job's status, progress, time left, error and links
+    """ A job's status, progress, time left, error and links
 
     Args:
         job_id (str):
@@ -121,20 +147,22 @@ def sync(
 
     Returns:
         ErrorOut | JobOut
-    """
+     """
+
 
     return sync_detailed(
         job_id=job_id,
-        client=client,
-    ).parsed
+client=client,
 
+    ).parsed
 
 async def asyncio_detailed(
     job_id: str,
     *,
     client: AuthenticatedClient,
+
 ) -> Response[ErrorOut | JobOut]:
-    """A job's status, progress, time left, error and links
+    """ A job's status, progress, time left, error and links
 
     Args:
         job_id (str):
@@ -145,23 +173,27 @@ async def asyncio_detailed(
 
     Returns:
         Response[ErrorOut | JobOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         job_id=job_id,
+
     )
 
-    response = await client.get_async_httpx_client().request(**kwargs)
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
 
     return _build_response(client=client, response=response)
-
 
 async def asyncio(
     job_id: str,
     *,
     client: AuthenticatedClient,
+
 ) -> ErrorOut | JobOut | None:
-    """A job's status, progress, time left, error and links
+    """ A job's status, progress, time left, error and links
 
     Args:
         job_id (str):
@@ -172,11 +204,11 @@ async def asyncio(
 
     Returns:
         ErrorOut | JobOut
-    """
+     """
 
-    return (
-        await asyncio_detailed(
-            job_id=job_id,
-            client=client,
-        )
-    ).parsed
+
+    return (await asyncio_detailed(
+        job_id=job_id,
+client=client,
+
+    )).parsed

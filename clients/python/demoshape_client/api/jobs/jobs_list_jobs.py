@@ -1,15 +1,20 @@
 from http import HTTPStatus
-from typing import Any
+from typing import Any, cast
+from urllib.parse import quote
 
 import httpx
 
-from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
 from ...models.error_out import ErrorOut
 from ...models.job_kind import JobKind
 from ...models.job_list import JobList
 from ...models.job_status import JobStatus
-from ...types import UNSET, Response, Unset
+from ...types import UNSET, Unset
+from typing import cast
+
 
 
 def _get_kwargs(
@@ -18,7 +23,11 @@ def _get_kwargs(
     kind: JobKind | None | Unset = UNSET,
     limit: int | Unset = 50,
     offset: int | Unset = 0,
+
 ) -> dict[str, Any]:
+    
+
+    
 
     params: dict[str, Any] = {}
 
@@ -44,7 +53,9 @@ def _get_kwargs(
 
     params["offset"] = offset
 
+
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
 
     _kwargs: dict[str, Any] = {
         "method": "get",
@@ -52,37 +63,51 @@ def _get_kwargs(
         "params": params,
     }
 
+
     return _kwargs
+
 
 
 def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorOut | JobList | None:
     if response.status_code == 200:
         response_200 = JobList.from_dict(response.json())
 
+
+
         return response_200
 
     if response.status_code == 401:
         response_401 = ErrorOut.from_dict(response.json())
+
+
 
         return response_401
 
     if response.status_code == 403:
         response_403 = ErrorOut.from_dict(response.json())
 
+
+
         return response_403
 
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
+
+
 
         return response_422
 
     if response.status_code == 500:
         response_500 = ErrorOut.from_dict(response.json())
 
+
+
         return response_500
 
     if response.status_code == 503:
         response_503 = ErrorOut.from_dict(response.json())
+
+
 
         return response_503
 
@@ -108,8 +133,9 @@ def sync_detailed(
     kind: JobKind | None | Unset = UNSET,
     limit: int | Unset = 50,
     offset: int | Unset = 0,
+
 ) -> Response[ErrorOut | JobList]:
-    """Jobs, newest first
+    """ Jobs, newest first
 
     Args:
         status (JobStatus | None | Unset):
@@ -123,13 +149,15 @@ def sync_detailed(
 
     Returns:
         Response[ErrorOut | JobList]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         status=status,
-        kind=kind,
-        limit=limit,
-        offset=offset,
+kind=kind,
+limit=limit,
+offset=offset,
+
     )
 
     response = client.get_httpx_client().request(
@@ -138,7 +166,6 @@ def sync_detailed(
 
     return _build_response(client=client, response=response)
 
-
 def sync(
     *,
     client: AuthenticatedClient,
@@ -146,8 +173,9 @@ def sync(
     kind: JobKind | None | Unset = UNSET,
     limit: int | Unset = 50,
     offset: int | Unset = 0,
+
 ) -> ErrorOut | JobList | None:
-    """Jobs, newest first
+    """ Jobs, newest first
 
     Args:
         status (JobStatus | None | Unset):
@@ -161,16 +189,17 @@ def sync(
 
     Returns:
         ErrorOut | JobList
-    """
+     """
+
 
     return sync_detailed(
         client=client,
-        status=status,
-        kind=kind,
-        limit=limit,
-        offset=offset,
-    ).parsed
+status=status,
+kind=kind,
+limit=limit,
+offset=offset,
 
+    ).parsed
 
 async def asyncio_detailed(
     *,
@@ -179,8 +208,9 @@ async def asyncio_detailed(
     kind: JobKind | None | Unset = UNSET,
     limit: int | Unset = 50,
     offset: int | Unset = 0,
+
 ) -> Response[ErrorOut | JobList]:
-    """Jobs, newest first
+    """ Jobs, newest first
 
     Args:
         status (JobStatus | None | Unset):
@@ -194,19 +224,22 @@ async def asyncio_detailed(
 
     Returns:
         Response[ErrorOut | JobList]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         status=status,
-        kind=kind,
-        limit=limit,
-        offset=offset,
+kind=kind,
+limit=limit,
+offset=offset,
+
     )
 
-    response = await client.get_async_httpx_client().request(**kwargs)
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
 
     return _build_response(client=client, response=response)
-
 
 async def asyncio(
     *,
@@ -215,8 +248,9 @@ async def asyncio(
     kind: JobKind | None | Unset = UNSET,
     limit: int | Unset = 50,
     offset: int | Unset = 0,
+
 ) -> ErrorOut | JobList | None:
-    """Jobs, newest first
+    """ Jobs, newest first
 
     Args:
         status (JobStatus | None | Unset):
@@ -230,14 +264,14 @@ async def asyncio(
 
     Returns:
         ErrorOut | JobList
-    """
+     """
 
-    return (
-        await asyncio_detailed(
-            client=client,
-            status=status,
-            kind=kind,
-            limit=limit,
-            offset=offset,
-        )
-    ).parsed
+
+    return (await asyncio_detailed(
+        client=client,
+status=status,
+kind=kind,
+limit=limit,
+offset=offset,
+
+    )).parsed

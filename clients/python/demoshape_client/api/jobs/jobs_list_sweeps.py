@@ -1,20 +1,29 @@
 from http import HTTPStatus
-from typing import Any
+from typing import Any, cast
+from urllib.parse import quote
 
 import httpx
 
-from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
 from ...models.error_out import ErrorOut
 from ...models.sweep_list import SweepList
-from ...types import UNSET, Response, Unset
+from ...types import UNSET, Unset
+from typing import cast
+
 
 
 def _get_kwargs(
     *,
     limit: int | Unset = 50,
     offset: int | Unset = 0,
+
 ) -> dict[str, Any]:
+    
+
+    
 
     params: dict[str, Any] = {}
 
@@ -22,7 +31,9 @@ def _get_kwargs(
 
     params["offset"] = offset
 
+
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
 
     _kwargs: dict[str, Any] = {
         "method": "get",
@@ -30,37 +41,51 @@ def _get_kwargs(
         "params": params,
     }
 
+
     return _kwargs
+
 
 
 def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorOut | SweepList | None:
     if response.status_code == 200:
         response_200 = SweepList.from_dict(response.json())
 
+
+
         return response_200
 
     if response.status_code == 401:
         response_401 = ErrorOut.from_dict(response.json())
+
+
 
         return response_401
 
     if response.status_code == 403:
         response_403 = ErrorOut.from_dict(response.json())
 
+
+
         return response_403
 
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
+
+
 
         return response_422
 
     if response.status_code == 500:
         response_500 = ErrorOut.from_dict(response.json())
 
+
+
         return response_500
 
     if response.status_code == 503:
         response_503 = ErrorOut.from_dict(response.json())
+
+
 
         return response_503
 
@@ -70,9 +95,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return None
 
 
-def _build_response(
-    *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[ErrorOut | SweepList]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[ErrorOut | SweepList]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -86,8 +109,9 @@ def sync_detailed(
     client: AuthenticatedClient,
     limit: int | Unset = 50,
     offset: int | Unset = 0,
+
 ) -> Response[ErrorOut | SweepList]:
-    """Sweeps, newest first (without their cells)
+    """ Sweeps, newest first (without their cells)
 
     Args:
         limit (int | Unset):  Default: 50.
@@ -99,11 +123,13 @@ def sync_detailed(
 
     Returns:
         Response[ErrorOut | SweepList]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         limit=limit,
-        offset=offset,
+offset=offset,
+
     )
 
     response = client.get_httpx_client().request(
@@ -112,14 +138,14 @@ def sync_detailed(
 
     return _build_response(client=client, response=response)
 
-
 def sync(
     *,
     client: AuthenticatedClient,
     limit: int | Unset = 50,
     offset: int | Unset = 0,
+
 ) -> ErrorOut | SweepList | None:
-    """Sweeps, newest first (without their cells)
+    """ Sweeps, newest first (without their cells)
 
     Args:
         limit (int | Unset):  Default: 50.
@@ -131,22 +157,24 @@ def sync(
 
     Returns:
         ErrorOut | SweepList
-    """
+     """
+
 
     return sync_detailed(
         client=client,
-        limit=limit,
-        offset=offset,
-    ).parsed
+limit=limit,
+offset=offset,
 
+    ).parsed
 
 async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     limit: int | Unset = 50,
     offset: int | Unset = 0,
+
 ) -> Response[ErrorOut | SweepList]:
-    """Sweeps, newest first (without their cells)
+    """ Sweeps, newest first (without their cells)
 
     Args:
         limit (int | Unset):  Default: 50.
@@ -158,25 +186,29 @@ async def asyncio_detailed(
 
     Returns:
         Response[ErrorOut | SweepList]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         limit=limit,
-        offset=offset,
+offset=offset,
+
     )
 
-    response = await client.get_async_httpx_client().request(**kwargs)
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
 
     return _build_response(client=client, response=response)
-
 
 async def asyncio(
     *,
     client: AuthenticatedClient,
     limit: int | Unset = 50,
     offset: int | Unset = 0,
+
 ) -> ErrorOut | SweepList | None:
-    """Sweeps, newest first (without their cells)
+    """ Sweeps, newest first (without their cells)
 
     Args:
         limit (int | Unset):  Default: 50.
@@ -188,12 +220,12 @@ async def asyncio(
 
     Returns:
         ErrorOut | SweepList
-    """
+     """
 
-    return (
-        await asyncio_detailed(
-            client=client,
-            limit=limit,
-            offset=offset,
-        )
-    ).parsed
+
+    return (await asyncio_detailed(
+        client=client,
+limit=limit,
+offset=offset,
+
+    )).parsed

@@ -1,24 +1,36 @@
 from http import HTTPStatus
-from typing import Any
+from typing import Any, cast
+from urllib.parse import quote
 
 import httpx
 
-from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
 from ...models.error_out import ErrorOut
 from ...models.job_out import JobOut
 from ...models.run_in import RunIn
-from ...types import UNSET, Response, Unset
+from ...types import UNSET, Unset
+from typing import cast
+
 
 
 def _get_kwargs(
     *,
     body: RunIn,
     idempotency_key: None | str | Unset = UNSET,
+
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
     if not isinstance(idempotency_key, Unset):
         headers["Idempotency-Key"] = idempotency_key
+
+
+
+    
+
+    
 
     _kwargs: dict[str, Any] = {
         "method": "post",
@@ -33,54 +45,75 @@ def _get_kwargs(
     return _kwargs
 
 
+
 def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorOut | JobOut | None:
     if response.status_code == 200:
         response_200 = JobOut.from_dict(response.json())
+
+
 
         return response_200
 
     if response.status_code == 202:
         response_202 = JobOut.from_dict(response.json())
 
+
+
         return response_202
 
     if response.status_code == 400:
         response_400 = ErrorOut.from_dict(response.json())
+
+
 
         return response_400
 
     if response.status_code == 401:
         response_401 = ErrorOut.from_dict(response.json())
 
+
+
         return response_401
 
     if response.status_code == 403:
         response_403 = ErrorOut.from_dict(response.json())
+
+
 
         return response_403
 
     if response.status_code == 404:
         response_404 = ErrorOut.from_dict(response.json())
 
+
+
         return response_404
 
     if response.status_code == 409:
         response_409 = ErrorOut.from_dict(response.json())
+
+
 
         return response_409
 
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
 
+
+
         return response_422
 
     if response.status_code == 500:
         response_500 = ErrorOut.from_dict(response.json())
 
+
+
         return response_500
 
     if response.status_code == 503:
         response_503 = ErrorOut.from_dict(response.json())
+
+
 
         return response_503
 
@@ -104,8 +137,9 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: RunIn,
     idempotency_key: None | str | Unset = UNSET,
+
 ) -> Response[ErrorOut | JobOut]:
-    """Q-learning in a maze for several conditions, as a job
+    """ Q-learning in a maze for several conditions, as a job
 
     Args:
         idempotency_key (None | str | Unset):
@@ -120,11 +154,13 @@ def sync_detailed(
 
     Returns:
         Response[ErrorOut | JobOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         body=body,
-        idempotency_key=idempotency_key,
+idempotency_key=idempotency_key,
+
     )
 
     response = client.get_httpx_client().request(
@@ -133,14 +169,14 @@ def sync_detailed(
 
     return _build_response(client=client, response=response)
 
-
 def sync(
     *,
     client: AuthenticatedClient,
     body: RunIn,
     idempotency_key: None | str | Unset = UNSET,
+
 ) -> ErrorOut | JobOut | None:
-    """Q-learning in a maze for several conditions, as a job
+    """ Q-learning in a maze for several conditions, as a job
 
     Args:
         idempotency_key (None | str | Unset):
@@ -155,22 +191,24 @@ def sync(
 
     Returns:
         ErrorOut | JobOut
-    """
+     """
+
 
     return sync_detailed(
         client=client,
-        body=body,
-        idempotency_key=idempotency_key,
-    ).parsed
+body=body,
+idempotency_key=idempotency_key,
 
+    ).parsed
 
 async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: RunIn,
     idempotency_key: None | str | Unset = UNSET,
+
 ) -> Response[ErrorOut | JobOut]:
-    """Q-learning in a maze for several conditions, as a job
+    """ Q-learning in a maze for several conditions, as a job
 
     Args:
         idempotency_key (None | str | Unset):
@@ -185,25 +223,29 @@ async def asyncio_detailed(
 
     Returns:
         Response[ErrorOut | JobOut]
-    """
+     """
+
 
     kwargs = _get_kwargs(
         body=body,
-        idempotency_key=idempotency_key,
+idempotency_key=idempotency_key,
+
     )
 
-    response = await client.get_async_httpx_client().request(**kwargs)
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
 
     return _build_response(client=client, response=response)
-
 
 async def asyncio(
     *,
     client: AuthenticatedClient,
     body: RunIn,
     idempotency_key: None | str | Unset = UNSET,
+
 ) -> ErrorOut | JobOut | None:
-    """Q-learning in a maze for several conditions, as a job
+    """ Q-learning in a maze for several conditions, as a job
 
     Args:
         idempotency_key (None | str | Unset):
@@ -218,12 +260,12 @@ async def asyncio(
 
     Returns:
         ErrorOut | JobOut
-    """
+     """
 
-    return (
-        await asyncio_detailed(
-            client=client,
-            body=body,
-            idempotency_key=idempotency_key,
-        )
-    ).parsed
+
+    return (await asyncio_detailed(
+        client=client,
+body=body,
+idempotency_key=idempotency_key,
+
+    )).parsed
