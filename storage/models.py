@@ -274,3 +274,109 @@ class SweepCell(Base):
     summary: Mapped[dict[str, Any] | None] = mapped_column(JSON)
     run_id: Mapped[str | None] = mapped_column(ForeignKey("runs.id", ondelete="SET NULL"))
     finished_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True))
+
+
+# --- studies (issue 12): recruited participants, versioned consent, completion ------------------------------
+
+
+class ParticipantStatus(StrEnum):
+    """``participants.status``: where a participant is on the study's journey (docs/studies.md)."""
+
+    CONSENTED = "consented"
+    """Accepted the consent text; no game stored yet."""
+    PLAYING = "playing"
+    """At least one game stored, the completion rule not yet met (or not yet claimed)."""
+    COMPLETED = "completed"
+    """Met the completion rule on the server's count and was given the completion code."""
+    SCREENED_OUT = "screened_out"
+    """Stopped by an inactivity or time rule; given the screen-out code."""
+    WITHDRAWN = "withdrawn"
+    """Asked for their data to be deleted (set by the withdrawal of issue 12's curation slice)."""
+
+
+PARTICIPANT_STATUSES = tuple(ParticipantStatus)
+
+
+class Study(Base):
+    """A recruited study: who may join (panel ids, cap, open), what completes a participant, what they are told.
+
+    The consent text lives in :class:`StudyConsent`, one row per version, never rewritten. The completion rule
+    is counted by the server from the participant's stored games and episodes, never from the page.
+    """
+
+    __tablename__ = "studies"
+
+    id: Mapped[str] = mapped_column(String(32), primary_key=True)
+    slug: Mapped[str] = mapped_column(String(64), unique=True)
+    """The study link's part: ``/study/<slug>``."""
+    name: Mapped[str] = mapped_column(String(128))
+    is_open: Mapped[bool] = mapped_column(default=True)
+    min_successes: Mapped[int | None] = mapped_column(Integer)
+    """Successful episodes (tubes passed) that complete a participant; None: not part of the rule."""
+    min_play_seconds: Mapped[float | None] = mapped_column(Float)
+    """Seconds of stored play (game ticks / tick rate) that complete a participant; None: not part of it."""
+    rule_combine: Mapped[str] = mapped_column(String(8), default="all")
+    """``all``: every part of the rule must hold; ``any``: one is enough."""
+    completion_code: Mapped[str | None] = mapped_column(String(128))
+    completion_url: Mapped[str | None] = mapped_column(String(2048))
+    screen_out_code: Mapped[str | None] = mapped_column(String(128))
+    screen_out_url: Mapped[str | None] = mapped_column(String(2048))
+    participant_cap: Mapped[int | None] = mapped_column(Integer)
+    """Most participants admitted (completed and in progress; screened-out and withdrawn ones free a place)."""
+    panel_required: Mapped[bool] = mapped_column(default=True)
+    panel_params: Mapped[dict[str, Any]] = mapped_column(JSON)
+    """URL parameter names: ``participant``, ``study``, ``session`` (Prolific: PROLIFIC_PID, STUDY_ID, SESSION_ID)."""
+    idle_seconds: Mapped[int] = mapped_column(Integer, default=60)
+    """Seconds without play (no game running, no episode stored) that count as one idle strike."""
+    max_idle_strikes: Mapped[int | None] = mapped_column(Integer)
+    """Idle strikes that screen a participant out; None: never."""
+    max_minutes: Mapped[float | None] = mapped_column(Float)
+    """Minutes after consent by which the rule must be met, else screened out; None: no limit."""
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+    updated_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+
+
+class StudyConsent(Base):
+    """One version of a study's consent text. Versions are only ever added; the newest is the current one."""
+
+    __tablename__ = "study_consents"
+    __table_args__ = (UniqueConstraint("study_id", "version", name="uq_study_consents_study_id_version"),)
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    study_id: Mapped[str] = mapped_column(ForeignKey("studies.id", ondelete="CASCADE"), index=True)
+    version: Mapped[int] = mapped_column(Integer)
+    text: Mapped[str] = mapped_column(Text)
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+
+
+class Participant(Base):
+    """Someone who consented to a study: exactly one :class:`Player` (named by the panel id), any number of
+    play sessions of that player, and the consent version they accepted and when.
+
+    ``player_id`` is set to NULL when the player's data is deleted (withdrawal), so the participant's row, and
+    its ``withdrawn`` status, stays for the study's accounting.
+    """
+
+    __tablename__ = "participants"
+    __table_args__ = (UniqueConstraint("study_id", "panel_id", name="uq_participants_study_id_panel_id"),)
+
+    id: Mapped[str] = mapped_column(String(32), primary_key=True)
+    study_id: Mapped[str] = mapped_column(ForeignKey("studies.id", ondelete="CASCADE"), index=True)
+    player_id: Mapped[int | None] = mapped_column(ForeignKey("players.id", ondelete="SET NULL"), unique=True)
+    panel_id: Mapped[str] = mapped_column(String(64))
+    """The panel's participant id (e.g. PROLIFIC_PID), or a generated ``anon-...`` id when none is required."""
+    panel_study_id: Mapped[str | None] = mapped_column(String(64))
+    panel_session_id: Mapped[str | None] = mapped_column(String(64))
+    token_hash: Mapped[str] = mapped_column(String(64), unique=True)
+    """SHA-256 of the participant token (the page keeps the token; a new one replaces it on a resume by panel id)."""
+    status: Mapped[str] = mapped_column(String(16), index=True)
+    """One of :class:`ParticipantStatus`."""
+    consent_version: Mapped[int] = mapped_column(Integer)
+    consented_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+    completed_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True))
+    screened_out_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True))
+    screen_out_reason: Mapped[str | None] = mapped_column(String(32))
+    idle_strikes: Mapped[int] = mapped_column(Integer, default=0)
+    idle_counted_for: Mapped[datetime | None] = mapped_column(DateTime(timezone=True))
+    """The last activity time an idle strike was counted for: one idle stretch is one strike, however often seen."""
+    last_seen_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True))

@@ -13,9 +13,9 @@ import { resetFrames, startDrawing } from "./draw.js";
 import { installInput, setOverlay } from "./input.js";
 import { app, setPhase, ui, updateCounts } from "./page.js";
 import { onClose, onMessage } from "./phases.js";
-import { onSocket, send } from "./socket.js";
+import { connect, onSocket, send } from "./socket.js";
 
-onSocket({ message: onMessage, close: onClose });
+onSocket({ message: (msg, now) => { onMessage(msg, now); emitEvent(msg); }, close: onClose });
 installInput();
 
 // --- hooks for tests and the curious -----------------------------------------------------------------------
@@ -53,4 +53,25 @@ window.demoshape = {
 setPhase("name");
 updateCounts();
 startDrawing();
-ui.nameInput.focus();
+if (!document.body.dataset.study) ui.nameInput.focus();
+
+// --- study mode (web/study.js) ---------------------------------------------------------------------------------
+
+/** `demoshape:stored` / `demoshape:over` window events carry the server's frame: the study page refreshes its
+ * progress (counted by the server) when an episode is stored or a game ends. */
+function emitEvent(msg) {
+  if (msg.type === "stored" || msg.type === "over") {
+    window.dispatchEvent(new CustomEvent(`demoshape:${msg.type}`, { detail: msg }));
+  }
+}
+
+/** Plays with a session made elsewhere (a study participant's), instead of the typed-name form. */
+export function playWithSession(session) {
+  app.session = session;
+  app.counts = { recorded: 0, succeeded: 0 };
+  app.episodesSeen.clear();
+  app.best = 0;
+  updateCounts();
+  ui.player.textContent = session.player; // text, never markup
+  connect();
+}

@@ -14,7 +14,16 @@ from demoshape.core.demos_format import Demonstration
 from demoshape.core.flappy import TRAJECTORY_FIELDS, Physics
 from demoshape.storage.data.codec import arrays_of, episode_id, pack, split_episode_id
 from demoshape.storage.db import rows_changed
-from demoshape.storage.models import EndReason, EpisodeRecord, GameRecord, GameStatus, Player, utcnow
+from demoshape.storage.models import (
+    EndReason,
+    EpisodeRecord,
+    GameRecord,
+    GameStatus,
+    Participant,
+    Player,
+    Study,
+    utcnow,
+)
 
 
 @dataclass(frozen=True)
@@ -26,6 +35,8 @@ class DemoFilter:
     until: datetime | None = None
     min_length: int | None = None
     game_id: str | None = None
+    study: str | None = None
+    """A study's slug: only the episodes of its participants (issue 12)."""
 
 
 _Select = TypeVar("_Select", bound="Select[*tuple[Any, ...]]")
@@ -48,6 +59,12 @@ def _filtered(stmt: _Select, f: DemoFilter) -> _Select:
         stmt = stmt.where(EpisodeRecord.length >= f.min_length)
     if f.game_id is not None:
         stmt = stmt.where(EpisodeRecord.game_id == f.game_id)
+    if f.study is not None:
+        stmt = (
+            stmt.join(Participant, Participant.player_id == Player.id)
+            .join(Study, Study.id == Participant.study_id)
+            .where(Study.slug == f.study)
+        )
     return stmt
 
 

@@ -58,6 +58,7 @@ def _filter(
     until: IsoDate = None,
     min_length: Annotated[int | None, Query(ge=0, le=MAX_INT)] = None,
     game_id: Text = None,
+    study: Annotated[str | None, Query(pattern=NO_NUL, max_length=200, description="a study's slug")] = None,
 ) -> data.DemoFilter:
     return data.DemoFilter(
         player=player,
@@ -67,6 +68,7 @@ def _filter(
         until=until,
         min_length=min_length,
         game_id=game_id,
+        study=study,
     )
 
 
