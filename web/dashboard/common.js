@@ -9,6 +9,7 @@ const PAGES = [
   ["runs.html", "Runs"],
   ["compare.html", "Compare"],
   ["sweep.html", "Sweeps"],
+  ["study.html", "Studies"],
 ];
 
 export const token = () => sessionStorage.getItem(TOKEN_KEY) || "";
