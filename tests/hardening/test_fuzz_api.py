@@ -38,10 +38,19 @@ def _ndjson(_ctx: Any, value: Any) -> bytes:
     return value.encode() if isinstance(value, str) else (json.dumps(value) + "\n").encode()
 
 
-STATEFUL = {"/api/demonstrations/import", "/api/analyses", "/api/runs", "/api/sweeps"}
+STATEFUL = {
+    "/api/demonstrations/import",
+    "/api/analyses",
+    "/api/runs",
+    "/api/sweeps",
+    "/api/studies",
+    "/api/studies/{slug}/participants",
+}
 """Operations whose acceptance the schema cannot express: any string is a schema-valid import body or maze
 layout, but only valid demonstrations or layouts are accepted; an analysis needs stored demonstrations to match
-its filter, a run an analysis with enough of them, a sweep setting names the schema leaves open. A rejected
+its filter, a run an analysis with enough of them, a sweep setting names the schema leaves open; a study needs a
+rule with at least one part and a completion code or URL (cross-field rules), a join the panel id its study
+requires (``missing_panel_id``, ``invalid_panel_id``: docs/studies.md). A rejected
 "valid" request there is no failure (a 5xx or an undocumented response still is)."""
 
 

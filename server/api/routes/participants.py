@@ -168,7 +168,7 @@ def public_study(slug: SlugPath, db: DbDep) -> StudyPublic:
     response_model=Joined,
     responses={
         200: {"model": Joined, "description": "resumed: the panel id had joined before"},
-        **responses(404, 409, 422, 429),
+        **responses(400, 404, 409, 422, 429),
     },
 )
 def join(

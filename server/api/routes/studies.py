@@ -89,7 +89,11 @@ def study_or_404(db: DbDep, slug: str, *, lock: bool = False) -> Study:
 
 
 @router.post(
-    "/studies", status_code=201, response_model=StudyOut, dependencies=[Researcher], responses=responses(401, 403, 409)
+    "/studies",
+    status_code=201,
+    response_model=StudyOut,
+    dependencies=[Researcher],
+    responses=responses(400, 401, 403, 409),
 )
 def create_study(body: StudyIn, db: DbDep) -> StudyOut:
     """A new study with version 1 of its consent text (researcher)."""
@@ -133,7 +137,9 @@ def get_study(slug: SlugPath, db: DbDep) -> StudyOut:
     return study_out(db, study_or_404(db, slug))
 
 
-@router.patch("/studies/{slug}", response_model=StudyOut, dependencies=[Researcher], responses=responses(401, 403, 404))
+@router.patch(
+    "/studies/{slug}", response_model=StudyOut, dependencies=[Researcher], responses=responses(400, 401, 403, 404)
+)
 def patch_study(slug: SlugPath, body: StudyPatch, db: DbDep) -> StudyOut:
     """Opens or closes the study, changes or clears its cap (the rule and the codes stay as created)."""
     s = study_or_404(db, slug)
@@ -153,7 +159,7 @@ def patch_study(slug: SlugPath, body: StudyPatch, db: DbDep) -> StudyOut:
     status_code=201,
     response_model=ConsentOut,
     dependencies=[Researcher],
-    responses=responses(401, 403, 404),
+    responses=responses(400, 401, 403, 404),
 )
 def add_consent(slug: SlugPath, body: ConsentIn, db: DbDep) -> ConsentOut:
     """A new consent version, current from now on; earlier versions stay unchanged (participants keep theirs)."""

@@ -8,7 +8,7 @@ from __future__ import annotations
 import unicodedata
 from typing import Annotated, Literal
 
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field, HttpUrl, model_validator
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, HttpUrl, StrictBool, model_validator
 
 SLUG = r"^[a-z0-9](?:[a-z0-9-]{0,62}[a-z0-9])?$"
 PARAM_NAME = r"^[A-Za-z][A-Za-z0-9_]{0,31}$"
@@ -18,16 +18,23 @@ CODE = r"^[A-Za-z0-9_-]{1,128}$"
 
 
 def _printable(value: str) -> str:
-    if any(unicodedata.category(c) in ("Cc", "Cs") and c not in "\n\t" for c in value):
-        raise ValueError("control characters and unpaired surrogates are not allowed")
+    if any(unicodedata.category(c) == "Cs" for c in value):  # a lone surrogate: no database can store it
+        raise ValueError("unpaired surrogates are not allowed")
     return value
 
 
-Printable = Annotated[str, AfterValidator(_printable)]
+TEXT_CHARS = r"^[^\x00-\x08\x0b\x0c\x0e-\x1f\x7f]*$"
+"""Text: no control characters but tab, newline and carriage return (the consent text has paragraphs)."""
+LINE_CHARS = r"^[^\x00-\x1f\x7f-\x9f]*$"
+"""One line (a name): no control characters at all."""
+Printable = Annotated[str, Field(pattern=TEXT_CHARS), AfterValidator(_printable)]
+Line = Annotated[str, Field(pattern=LINE_CHARS), AfterValidator(_printable)]
 Url = Annotated[HttpUrl, Field(max_length=2048)]
 
 
 class Strict(BaseModel):
+    """No unknown fields; booleans are :data:`StrictBool` (``0`` is not ``false``)."""
+
     model_config = ConfigDict(extra="forbid")
 
 
@@ -70,16 +77,16 @@ class Inactivity(Strict):
 
 class StudyIn(Strict):
     slug: str = Field(pattern=SLUG, description="the study link's part: /study/<slug> (a-z, 0-9, -)")
-    name: Printable = Field(min_length=1, max_length=128)
+    name: Line = Field(min_length=1, max_length=128)
     consent_text: Printable = Field(min_length=1, max_length=20_000, description="version 1 of the consent text")
     rule: CompletionRule
     completion: Outcome
     screen_out: Outcome = Outcome()
     participant_cap: int | None = Field(None, ge=1, le=1_000_000)
-    panel_required: bool = True
+    panel_required: StrictBool = True
     panel_params: PanelParams = PanelParams()
     inactivity: Inactivity = Inactivity()
-    open: bool = True
+    open: StrictBool = True
 
     @model_validator(mode="after")
     def _completion_says_something(self) -> StudyIn:
@@ -92,9 +99,9 @@ class StudyIn(Strict):
 
 
 class StudyPatch(Strict):
-    open: bool | None = None
+    open: StrictBool | None = None
     participant_cap: int | None = Field(None, ge=1, le=1_000_000)
-    clear_cap: bool = Field(False, description="true: no cap any more")
+    clear_cap: StrictBool = Field(False, description="true: no cap any more")
 
 
 class ConsentIn(Strict):
