@@ -294,3 +294,99 @@ def test_cors_is_closed_unless_configured(server: LiveServer, tmp_path: Path) ->
             assert "access-control-allow-origin" not in r.headers
     finally:
         live.stop()
+
+
+# --- studies (issue 12): researcher operations, participant tokens, the bad-input list ----------------------
+
+
+def _study(c: httpx.Client, server: LiveServer, slug: str, **changes: Any) -> None:
+    body = {
+        "slug": slug,
+        "name": slug,
+        "consent_text": "We record your play.",
+        "rule": {"min_successes": 1},
+        "completion": {"code": "DONE"},
+    } | changes
+    r = c.post("/api/studies", json=body, headers=server.researcher())
+    assert r.status_code == 201, r.text
+
+
+def _join(c: httpx.Client, slug: str, pid: str | None, version: int = 1) -> httpx.Response:
+    panel = {} if pid is None else {"participant": pid}
+    return c.post(f"/api/studies/{slug}/participants", json={"panel": panel, "consent_version": version})
+
+
+def test_study_management_needs_the_researcher_token_and_joining_does_not() -> None:
+    managed = {(m, p) for m, p in RESEARCHER_OPS if p.startswith("/api/studies")}
+    assert managed == {
+        ("POST", "/api/studies"),
+        ("GET", "/api/studies"),
+        ("GET", "/api/studies/{slug}"),
+        ("PATCH", "/api/studies/{slug}"),
+        ("POST", "/api/studies/{slug}/consent"),
+        ("GET", "/api/studies/{slug}/consent"),
+        ("GET", "/api/studies/{slug}/participants"),
+    }
+    public = {(m.upper(), p) for p, item in OPENAPI["paths"].items() for m in item if p.startswith("/api/studies")}
+    assert public - managed == {
+        ("GET", "/api/studies/{slug}/public"),
+        ("POST", "/api/studies/{slug}/participants"),
+        ("GET", "/api/studies/{slug}/participants/me"),
+        ("POST", "/api/studies/{slug}/participants/me/session"),
+        ("POST", "/api/studies/{slug}/participants/me/complete"),
+    }
+
+
+def test_a_participant_token_opens_only_its_own_participant(server: LiveServer) -> None:
+    with server.client() as c:
+        _study(c, server, "access-a")
+        _study(c, server, "access-b")
+        a = _join(c, "access-a", "pidA1234").json()
+        b = _join(c, "access-b", "pidB1234").json()
+        mine = {"Authorization": f"Bearer {a['token']}"}
+        for method, path in sorted(RESEARCHER_OPS):
+            r = _call(c, method, path.replace("{slug}", "access-a"), mine)
+            assert (r.status_code, r.json()["error"]["code"]) == (403, "invalid_token"), (method, path)
+        wrong = [
+            {"Authorization": f"Bearer {b['token']}"},  # another study's participant
+            {"Authorization": f"Bearer {server.token}"},  # the researcher is no participant
+            {"Authorization": f"Bearer {a['session']['token']}"},  # a play token is no participant token
+            {"Authorization": f"Basic {a['token']}"},
+            {"Authorization": f"Bearer {a['token']}x"},
+        ]
+        for rest in ("", "/session", "/complete"):
+            method = "GET" if rest == "" else "POST"
+            url = f"/api/studies/access-a/participants/me{rest}"
+            assert c.request(method, url).json()["error"]["code"] == "missing_token"
+            for headers in wrong:
+                r = c.request(method, url, headers=headers)
+                assert (r.status_code, r.json()["error"]["code"]) == (403, "invalid_participant_token"), headers
+        forged = c.post("/api/studies/access-a/participants/me/complete", headers=mine)
+        assert (forged.status_code, forged.json()["error"]["code"]) == (409, "rule_not_met")
+        assert "completion" not in c.get("/api/studies/access-a/public").json()
+
+
+def test_bad_study_links_get_documented_errors(server: LiveServer) -> None:
+    with server.client() as c:
+        _study(c, server, "access-cap", participant_cap=1)
+        _study(c, server, "access-closed", open=False)
+        assert _join(c, "access-cap", "first111").status_code == 201
+        assert (
+            c.post("/api/studies/access-cap/consent", json={"text": "v2"}, headers=server.researcher()).status_code
+            == 201
+        )
+        cases = [
+            ("access-cap", None, 2, 422, "missing_panel_id"),
+            ("access-cap", "has space", 2, 422, "invalid_panel_id"),
+            ("access-cap", "x" * 65, 2, 422, "invalid_panel_id"),
+            ("access-cap", "second22", 1, 409, "consent_not_current"),  # version 1 exists, but is not current
+            ("access-cap", "second22", 9, 409, "consent_not_current"),  # version 9 never existed
+            ("access-cap", "second22", 2, 409, "study_full"),
+            ("access-closed", "third333", 1, 409, "study_closed"),
+            ("no-such-study", "fourth44", 1, 404, "not_found"),
+        ]
+        for slug, pid, version, status, code in cases:
+            r = _join(c, slug, pid, version)
+            assert (r.status_code, r.json()["error"]["code"]) == (status, code), (slug, pid, version, r.text)
+        assert c.get("/study/no-such-study").status_code == 404
+        assert c.get("/study/access-closed").status_code == 200  # the page says it is closed
