@@ -112,8 +112,9 @@ def test_one_idle_stretch_is_one_strike_and_strikes_or_time_screen_out(sessions:
         assert p.idle_strikes == 2 and studies.complete(s, p, pr) is False
 
     with sessions.begin() as db:
-        s = studies.study_by_slug(db, "rules")
-        assert s is not None
+        again = studies.study_by_slug(db, "rules")
+        assert again is not None
+        s = again
         q = studies.create_participant(
             db,
             study=s,
