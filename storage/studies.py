@@ -290,3 +290,16 @@ def participants_of(db: Session, study: Study) -> list[Participant]:
             .order_by(Participant.consented_at, Participant.id)
         )
     )
+
+
+def mark_withdrawn(db: Session, player_ids: Sequence[int]) -> int:
+    """For a withdrawal (issue 12's curation): the participants standing for these players become ``withdrawn``
+    (their rows stay for the study's accounting; call before the players' data is deleted). How many changed."""
+    ids = list(player_ids)
+    if not ids:
+        return 0
+    rows = list(db.scalars(select(Participant).where(Participant.player_id.in_(ids))))
+    for p in rows:
+        p.status = ParticipantStatus.WITHDRAWN
+    db.flush()
+    return len(rows)

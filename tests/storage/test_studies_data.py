@@ -12,7 +12,7 @@ from sqlalchemy.orm import Session, sessionmaker
 from demoshape.core.demonstrator import play
 from demoshape.storage import data, studies
 from demoshape.storage.db import make_engine, make_sessionmaker, upgrade
-from demoshape.storage.models import Participant, ParticipantStatus, Study
+from demoshape.storage.models import Participant, ParticipantStatus, Player, Study
 
 
 @pytest.fixture
@@ -132,3 +132,18 @@ def test_one_idle_stretch_is_one_strike_and_strikes_or_time_screen_out(sessions:
         studies.refresh(s, q, pr, start + timedelta(minutes=31))
         assert (q.status, q.screen_out_reason) == (ParticipantStatus.SCREENED_OUT, "time_limit")
         assert studies.admitted(db, s) == 0  # screened-out participants free their place under the cap
+
+
+def test_a_withdrawal_keeps_the_participant_as_withdrawn(sessions: sessionmaker[Session]) -> None:
+    with sessions.begin() as db:
+        s, p = _setup(db)
+        assert p.player_id is not None
+        assert studies.mark_withdrawn(db, [p.player_id]) == 1
+        player = db.get(Player, p.player_id)
+        db.delete(player)  # what deleting the player's data does to the participant: player_id -> NULL
+        db.flush()
+        db.expire_all()
+        again = db.get(Participant, p.id)
+        assert again is not None and (again.status, again.player_id) == (ParticipantStatus.WITHDRAWN, None)
+        assert studies.progress(db, again) == studies.Progress()
+        assert studies.status_counts(db, [s.id])[s.id]["withdrawn"] == 1 and studies.admitted(db, s) == 0
