@@ -4,6 +4,8 @@ A game stores what is needed to replay it: its seed, its physics parameters and 
 on which a flap was applied). Episodes store the derived per-tick arrays as little-endian float64/int64
 bytes, so that the stored trajectory is bit-for-bit what the physics produced and can be checked against a
 replay.
+
+Every table is here (over ~350 lines for that reason): one ``Base.metadata`` that the migrations are checked against.
 """
 
 from __future__ import annotations
