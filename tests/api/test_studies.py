@@ -7,11 +7,12 @@ from __future__ import annotations
 import hashlib
 import time
 import uuid
+from pathlib import Path
 from typing import Any
 
 from demoshape.core.demonstrator import Demonstrator, Skill, view_of
 from demoshape.core.flappy import Game, Physics
-from tests.api.conftest import AUTH, TICK_RATE, TestClient, play_path
+from tests.api.conftest import AUTH, TICK_RATE, TestClient, open_client, play_path
 
 PERFECT = Skill(skill=1.0, miss=0.0, spurious=0.0)
 PID = "5f3c2a1b9e8d7c6b5a4f3e2d"  # a Prolific-style id: 24 hex characters
@@ -242,3 +243,21 @@ def test_the_time_limit_screens_out_with_the_screen_out_code(client: TestClient)
     r = client.post(f"/api/studies/{slug}/participants/me/complete", headers=h)
     assert (r.status_code, r.json()["error"]["code"]) == (409, "screened_out")
     assert client.get(f"/api/studies/{slug}", headers=AUTH).json()["participants"]["screened_out"] == 1
+
+
+def test_the_journey_on_both_backends(database_url: str, tmp_path: Path) -> None:
+    """Join, play, resume by panel id, complete, and the repeat refused, on SQLite and on PostgreSQL (the join
+    locks the study's row there, and a duplicate panel id is caught by a savepoint)."""
+    with open_client(tmp_path, database_url=database_url) as client:
+        s = new_study(client, participant_cap=2)
+        slug = s["slug"]
+        me = join(client, slug, study="S1", session="X1").json()
+        assert play(client, me["session"], successes=1) >= 1
+        again = join(client, slug)
+        assert again.status_code == 200 and again.json()["participant_id"] == me["participant_id"]
+        h = bearer(again.json()["token"])
+        assert client.post(f"/api/studies/{slug}/participants/me/complete", headers=h).json()["status"] == "completed"
+        assert join(client, slug).json()["error"]["code"] == "already_completed"
+        assert join(client, slug, pid="other999").status_code == 201
+        assert join(client, slug, pid="third999").json()["error"]["code"] == "study_full"
+        assert client.get(f"/api/demonstrations?study={slug}").json()["total"] >= 1
