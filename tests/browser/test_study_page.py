@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from playwright.sync_api import Browser, Page
+from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
 from tests.browser.driver import fly, hook, wait_phase
 from tests.support.live import LiveServer
@@ -72,6 +73,24 @@ def consent_and_play(page: Page) -> None:
     wait_phase(page, "ready")
 
 
+def play_until_done(page: Page, games: int = 6) -> None:
+    """Another game while the rule is not met (on a loaded machine the simple player may crash early); the page
+    asks for completion by itself once the server's count meets the rule and a game is over."""
+    for _ in range(games):
+        try:
+            wait_stage(page, "done", timeout=6)
+            return
+        except PlaywrightTimeout:
+            if study(page, "me")["rule_met"]:
+                continue
+        wait_phase(page, "over")
+        page.wait_for_timeout(700)  # the restart lock after a crash
+        page.keyboard.press("Space")
+        wait_phase(page, "playing")
+        fly(page, 3)
+    wait_stage(page, "done")
+
+
 def test_a_participant_consents_plays_reloads_and_completes(
     page: Page, live_server: LiveServer, screenshots: Path
 ) -> None:
@@ -112,7 +131,7 @@ def test_a_participant_consents_plays_reloads_and_completes(
         st = fly(page, 9, until="tick", tick=st["t"] + 2)
     shot(page, screenshots, "study-2-playing-with-progress.png")  # the server's count, in mid-game
     fly(page, 3)  # two more tubes (the rule is two), then let the bird fall
-    wait_stage(page, "done")
+    play_until_done(page)
     assert page.text_content("#study-done-code") == "C1A2B3"
     assert page.get_attribute("#study-done-link", "href") == "https://app.prolific.com/submissions/complete?cc=C1A2B3"
     me = study(page, "me")
@@ -124,7 +143,12 @@ def test_a_participant_consents_plays_reloads_and_completes(
     assert page.text_content("#study-done-code") == "C1A2B3"
     with live_server.client() as c:
         table = c.get(f"/api/studies/{slug}/participants?reveal=true", headers=live_server.researcher()).json()
+        demos = c.get(f"/api/demonstrations?study={slug}&limit=500", headers=live_server.researcher()).json()
     assert [(r["panel"], r["status"]) for r in table["items"]] == [(pid, "completed")]
+    row = table["items"][0]  # nothing counted twice: the count is the stored episodes, across both visits
+    assert row["episodes"] == demos["total"] == len(row["outcomes"]) and row["games"] == me["progress"]["games"]
+    assert row["successes"] == sum(d["success"] for d in demos["items"]) == me["progress"]["successes"]
+    assert {d["player"] for d in demos["items"]} == {pid}
 
 
 def test_repeat_visits_bad_links_and_screen_out(browser: Browser, live_server: LiveServer, screenshots: Path) -> None:
@@ -138,7 +162,7 @@ def test_repeat_visits_bad_links_and_screen_out(browser: Browser, live_server: L
         page.keyboard.press("Space")
         wait_phase(page, "playing")
         fly(page, 2)
-        wait_stage(page, "done")
+        play_until_done(page)
 
     before = players(live_server)
     with browser.new_context(base_url=live_server.url, viewport={"width": 960, "height": 720}) as ctx:
