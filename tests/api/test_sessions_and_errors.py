@@ -110,7 +110,7 @@ def test_a_bad_session_request_is_422_with_the_field_named(client: TestClient, b
             error(
                 "unknown_parameter",
                 "unknown query parameter 'sucess'; this operation takes game_id, limit, min_length, offset, player, "
-                "since, source, success, until",
+                "since, source, study, success, until",
             ),
         ),
         (
