@@ -27,7 +27,7 @@ HOSTILE = [
     "-1",
     "%3Cscript%3E",
 ]
-QUERY = ["player", "success", "source", "since", "until", "min_length", "game_id", "limit", "offset"]
+QUERY = ["player", "success", "source", "since", "until", "min_length", "game_id", "study", "limit", "offset"]
 LISTS = ["/api/demonstrations", "/api/demonstrations/export.jsonl", "/api/demonstrations/export.npz"]
 
 
@@ -106,3 +106,32 @@ def test_hostile_imports(live: LiveServer) -> None:
             )
             _ok(r, body[:60])
             assert r.status_code == 422, (body[:60], r.text)
+
+
+def test_hostile_study_links_and_joins(live: LiveServer) -> None:
+    """Every string a study participant sends: the slug of the link, the panel ids, the participant token."""
+    body = {
+        "slug": "hostile",
+        "name": "hostile",
+        "consent_text": "text",
+        "rule": {"min_successes": 1},
+        "completion": {"code": "C"},
+    }
+    with live.client() as c:
+        r = c.post("/api/studies", json=body, headers=live.researcher())
+        assert r.status_code in (201, 409), r.text  # 409: the module's other test run made it already
+        for value in HOSTILE:
+            for path in (f"/study/{value}", f"/api/studies/{value}/public", f"/api/studies/{value}"):
+                r = c.get(path, headers=live.researcher())
+                assert r.status_code < 500, (path, r.status_code)
+            for field in ("participant", "study", "session"):
+                text = httpx.QueryParams({"v": value}).get("v") or value
+                join = {"panel": {field: text}, "consent_version": 1}
+                _ok(c.post("/api/studies/hostile/participants", json=join), f"join {field}={value}")
+            _ok(c.post(f"/api/studies/{value}/participants", json={"consent_version": 1}), f"join {value}")
+            _ok(c.get("/api/studies/hostile/participants/me", headers={"Authorization": f"Bearer {value}"}), "me")
+        for raw in ('{"panel": {"participant": "a\\u0000b"}, "consent_version": 1}', '{"consent_version": 1e999}'):
+            _ok(
+                c.post("/api/studies/hostile/participants", content=raw, headers={"Content-Type": "application/json"}),
+                raw,
+            )
