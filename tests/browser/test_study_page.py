@@ -180,6 +180,7 @@ def test_repeat_visits_bad_links_and_screen_out(browser: Browser, live_server: L
         wait_stage(page, "blocked")
         assert study(page, "blockedCode") == "missing_panel_id"
         assert "PROLIFIC_PID" in (page.text_content("#study-blocked-text") or "")
+        shot(page, screenshots, "study-4b-missing-panel-id.png")
         page.goto(link(slug, "not%20an%20id"))
         wait_stage(page, "blocked")
         assert study(page, "blockedCode") == "invalid_panel_id"
@@ -187,6 +188,7 @@ def test_repeat_visits_bad_links_and_screen_out(browser: Browser, live_server: L
         page.goto(link(closed, uuid.uuid4().hex[:24]))
         wait_stage(page, "blocked")
         assert study(page, "blockedCode") == "study_closed"
+        shot(page, screenshots, "study-4c-closed.png")
         response = page.goto(link("no-such-study", uuid.uuid4().hex[:24]))
         assert response is not None and response.status == 404
         wait_stage(page, "blocked")
