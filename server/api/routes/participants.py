@@ -33,6 +33,8 @@ from demoshape.storage.models import Participant, ParticipantStatus, Study, utcn
 
 router = APIRouter(tags=["participants"])
 _PANEL = re.compile(PANEL_ID)
+SEEN_EVERY = timedelta(seconds=30)
+"""``last_seen_at`` is refreshed at most this often (the page reads its progress every 3 s)."""
 _FINISHED = {
     ParticipantStatus.COMPLETED: ("already_completed", "this panel id has already completed the study"),
     ParticipantStatus.SCREENED_OUT: ("screened_out", "this panel id was screened out of the study"),
@@ -98,7 +100,9 @@ def _me(request: Request, db: DbDep, s: Study) -> Participant:
         p = studies.participant_by_token_hash(db, s, hash_token(token))
     if p is None:
         raise ApiError(403, "invalid_participant_token", "the token belongs to no participant of this study")
-    p.last_seen_at = utcnow()
+    now = utcnow()
+    if p.last_seen_at is None or now - studies.aware(p.last_seen_at) > SEEN_EVERY:  # not a write on every poll
+        p.last_seen_at = now
     return p
 
 
