@@ -27,8 +27,10 @@ from demoshape.server.api.routes import (
     health,
     jobs,
     parquet_export,
+    participants,
     runs,
     sessions,
+    studies,
     sweeps,
 )
 from demoshape.server.embedded_worker import EmbeddedWorker
@@ -107,9 +109,21 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     )
     app.state.settings = settings
     errors.install(app)
-    for module in (health, sessions, parquet_export, demonstrations, analyses, runs, sweeps, jobs):
+    for module in (
+        health,
+        sessions,
+        parquet_export,
+        demonstrations,
+        analyses,
+        runs,
+        sweeps,
+        jobs,
+        studies,
+        participants,
+    ):
         app.include_router(module.router, prefix="/api", responses=errors.COMMON_RESPONSES, dependencies=[StrictQuery])
     app.include_router(play_router)
+    app.include_router(studies.page_router)
     app.include_router(dashboard.api, responses=errors.COMMON_RESPONSES, dependencies=[StrictQuery])
     app.include_router(dashboard.router)
     app.add_middleware(_ApiGuard)
