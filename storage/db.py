@@ -34,6 +34,9 @@ def make_engine(url: str) -> Engine:
             cur.execute(f"PRAGMA busy_timeout={SQLITE_BUSY_TIMEOUT_MS}")
             cur.execute("PRAGMA synchronous=NORMAL")
             cur.execute("PRAGMA foreign_keys=ON")
+            cur.execute(
+                "PRAGMA secure_delete=ON"
+            )  # a withdrawal's deleted rows are overwritten, not left in free pages
             cur.close()
 
         return engine

@@ -274,3 +274,85 @@ class SweepCell(Base):
     summary: Mapped[dict[str, Any] | None] = mapped_column(JSON)
     run_id: Mapped[str | None] = mapped_column(ForeignKey("runs.id", ondelete="SET NULL"))
     finished_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True))
+
+
+# --- curation and withdrawal (issue 12) ------------------------------------------------------------------------
+
+QUALITIES = ("good", "ok", "poor")
+"""The quality vocabulary of a label (``docs/curation.md``)."""
+GAME_LABEL = -1
+"""``labels.episode_index`` of a label on a whole game (it applies to every episode without a label of its own)."""
+
+
+class Label(Base):
+    """A researcher's label on one episode or (``episode_index`` = :data:`GAME_LABEL`) on a whole game.
+
+    ``excluded`` and ``quality`` may be null (not set); an episode's own value wins over its game's, and an
+    episode neither sets is included with no quality. Deleting a game deletes its labels.
+    """
+
+    __tablename__ = "labels"
+    __table_args__ = (UniqueConstraint("game_id", "episode_index", name="uq_labels_game_id_episode_index"),)
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    game_id: Mapped[str] = mapped_column(ForeignKey("games.id", ondelete="CASCADE"))
+    episode_index: Mapped[int] = mapped_column(Integer)
+    excluded: Mapped[bool | None]
+    quality: Mapped[str | None] = mapped_column(String(8))
+    """One of :data:`QUALITIES`."""
+    reason: Mapped[str] = mapped_column(Text, default="")
+    updated_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+
+
+class AuditEntry(Base):
+    """One change a researcher made (a label, a withdrawal): who, when, what, before and after.
+
+    The researcher token has no identity: ``actor`` is ``researcher`` or ``researcher:<X-Demoshape-Actor>``.
+    """
+
+    __tablename__ = "audit_log"
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow, index=True)
+    actor: Mapped[str] = mapped_column(String(80))
+    action: Mapped[str] = mapped_column(String(32), index=True)
+    """``label`` or ``withdrawal``."""
+    target: Mapped[str] = mapped_column(String(160))
+    """``episode:<game_id>:<index>``, ``game:<game_id>``, ``withdrawal:<id>`` (or ``withdrawn`` once redacted)."""
+    before: Mapped[dict[str, Any] | None] = mapped_column(JSON)
+    after: Mapped[dict[str, Any] | None] = mapped_column(JSON)
+
+
+class Withdrawal(Base):
+    """A withdrawal request as carried out: what kind of subject it named and what it deleted and marked.
+
+    It keeps no personal data: neither the name, nor the player or session id it named, only counts.
+    """
+
+    __tablename__ = "withdrawals"
+
+    id: Mapped[str] = mapped_column(String(32), primary_key=True)
+    at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+    actor: Mapped[str] = mapped_column(String(80))
+    subject: Mapped[str] = mapped_column(String(16))
+    """``player_id``, ``player`` (a name) or ``session_id``: what the request named."""
+    report: Mapped[dict[str, Any]] = mapped_column(JSON)
+    """Counts: players, sessions, games, episodes deleted; analyses, runs, sweeps marked."""
+
+
+class WithdrawnMark(Base):
+    """An analysis, run or sweep built (partly) on episodes a withdrawal deleted: kept, and marked so."""
+
+    __tablename__ = "withdrawn_marks"
+    __table_args__ = (
+        UniqueConstraint("withdrawal_id", "kind", "target_id", name="uq_withdrawn_marks_withdrawal_id_kind_target_id"),
+        Index("ix_withdrawn_marks_kind_target_id", "kind", "target_id"),
+    )
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    withdrawal_id: Mapped[str] = mapped_column(ForeignKey("withdrawals.id", ondelete="CASCADE"))
+    kind: Mapped[str] = mapped_column(String(16))
+    """``analysis``, ``run`` or ``sweep``."""
+    target_id: Mapped[str] = mapped_column(String(32))
+    episodes: Mapped[int] = mapped_column(Integer)
+    """How many of its episodes this withdrawal deleted."""

@@ -183,6 +183,9 @@ class AnalysisOut(BaseModel):
     job: JobOut | None
     created_at: str | None
     result: dict[str, Any] | None
+    withdrawn: dict[str, Any] | None = Field(
+        None, description="set when built on withdrawn data (docs/curation.md): episodes, withdrawals"
+    )
 
 
 class RadiusSummary(BaseModel):
@@ -201,6 +204,9 @@ class AnalysisListItem(BaseModel):
     created_at: str | None
     demonstrations: int
     summary: dict[str, RadiusSummary] | None
+    withdrawn: dict[str, Any] | None = Field(
+        None, description="set when built on withdrawn data (docs/curation.md): episodes, withdrawals"
+    )
 
 
 class AnalysisList(BaseModel):
@@ -218,6 +224,9 @@ class RunOut(BaseModel):
     created_at: str | None
     has_results: bool
     partial: bool
+    withdrawn: dict[str, Any] | None = Field(
+        None, description="set when built on withdrawn data (docs/curation.md): episodes, withdrawals"
+    )
 
 
 class RunList(BaseModel):
@@ -261,6 +270,9 @@ class SweepOut(BaseModel):
     cells_done: int
     cells_total: int
     cells: list[SweepCellOut] | None = None
+    withdrawn: dict[str, Any] | None = Field(
+        None, description="set when built on withdrawn data (docs/curation.md): episodes, withdrawals"
+    )
 
 
 class SweepList(BaseModel):

@@ -17,7 +17,7 @@ from demoshape.core.transfer import NEEDS_DEMONSTRATIONS, ValueScale
 from demoshape.server.api.deps import get_or_404
 from demoshape.server.api.job_schemas import STUDY, RunIn
 from demoshape.server.errors import ApiError
-from demoshape.storage import data
+from demoshape.storage import data, labels
 from demoshape.storage.models import Analysis
 
 MAX_WORK = 50_000_000
@@ -43,7 +43,7 @@ def run_config(body: RunIn, db: Session) -> tuple[StudyConfig, list[str] | None]
     demos: tuple[int, ...] = STUDY["demos"].default
     if body.analysis_id is not None:
         analysis = get_or_404(db, Analysis, body.analysis_id, "analysis")
-        ids = list(analysis.params["episode_ids"])
+        ids = labels.usable_ids(db, list(analysis.params["episode_ids"]))  # none withdrawn or excluded since
         radii = tuple(analysis.params["radii"])
         wins = sum(1 for d in data.demonstrations_by_ids(db, ids) if d.success)
         if wins == 0 and set(body.conditions) & set(NEEDS_DEMONSTRATIONS):

@@ -328,3 +328,15 @@ class Hub:
         if e is not None:
             self._store(lg, e, status=GameStatus.ENDED, reason=reason)
         return self.over(lg, reason)
+
+    def forget_sessions(self, session_ids: set[str]) -> list[Connection]:
+        """A withdrawal: these sessions' tokens are forgotten and their live games dropped without storing the
+        episode in flight; returns their open sockets, for the caller to close."""
+        for h in [h for h, info in self._tokens.items() if info.id in session_ids]:
+            del self._tokens[h]
+        conns = [c for c in self.connections if c.session.id in session_ids]
+        for c in conns:
+            if c.game is not None:
+                self.over(c.game, OverReason.ENDED)
+            c.closed = True
+        return conns

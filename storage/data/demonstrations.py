@@ -7,14 +7,23 @@ from dataclasses import dataclass
 from datetime import datetime
 from typing import Any, TypeVar
 
-from sqlalchemy import Select, delete, func, select
-from sqlalchemy.orm import Session
+from sqlalchemy import Select, delete, false, func, select
+from sqlalchemy.orm import Session, aliased
 
 from demoshape.core.demos_format import Demonstration
 from demoshape.core.flappy import TRAJECTORY_FIELDS, Physics
 from demoshape.storage.data.codec import arrays_of, episode_id, pack, split_episode_id
 from demoshape.storage.db import rows_changed
-from demoshape.storage.models import EndReason, EpisodeRecord, GameRecord, GameStatus, Player, utcnow
+from demoshape.storage.models import (
+    GAME_LABEL,
+    EndReason,
+    EpisodeRecord,
+    GameRecord,
+    GameStatus,
+    Label,
+    Player,
+    utcnow,
+)
 
 
 @dataclass(frozen=True)
@@ -26,6 +35,20 @@ class DemoFilter:
     until: datetime | None = None
     min_length: int | None = None
     game_id: str | None = None
+    session_id: str | None = None
+    include_excluded: bool = False
+    """Excluded episodes (their label or their game's) are left out unless this is set: analyses never set it."""
+    excluded: bool | None = None
+    """Only the excluded (True) or the included (False) episodes; True implies ``include_excluded``."""
+    quality: str | None = None
+    """Only the episodes of this effective quality (``none``: without one)."""
+
+
+_EPISODE_LABEL = aliased(Label, name="episode_label")
+_GAME_LABEL = aliased(Label, name="game_label")
+effective_excluded = func.coalesce(_EPISODE_LABEL.excluded, _GAME_LABEL.excluded, false())
+"""An episode's effective exclusion: its own label's, else its game's, else included."""
+effective_quality = func.coalesce(_EPISODE_LABEL.quality, _GAME_LABEL.quality)
 
 
 _Select = TypeVar("_Select", bound="Select[*tuple[Any, ...]]")
@@ -48,6 +71,27 @@ def _filtered(stmt: _Select, f: DemoFilter) -> _Select:
         stmt = stmt.where(EpisodeRecord.length >= f.min_length)
     if f.game_id is not None:
         stmt = stmt.where(EpisodeRecord.game_id == f.game_id)
+    if f.session_id is not None:
+        stmt = stmt.where(GameRecord.session_id == f.session_id)
+    return _labelled(stmt, f)
+
+
+def _labelled(stmt: _Select, f: DemoFilter) -> _Select:
+    """The label filters; the two outer joins only when a label filter needs them."""
+    if f.include_excluded and f.excluded is None and f.quality is None:
+        return stmt
+    stmt = stmt.outerjoin(
+        _EPISODE_LABEL,
+        (_EPISODE_LABEL.game_id == EpisodeRecord.game_id) & (_EPISODE_LABEL.episode_index == EpisodeRecord.index),
+    ).outerjoin(_GAME_LABEL, (_GAME_LABEL.game_id == EpisodeRecord.game_id) & (_GAME_LABEL.episode_index == GAME_LABEL))
+    if f.excluded is not None:
+        stmt = stmt.where(effective_excluded == f.excluded)
+    elif not f.include_excluded:
+        stmt = stmt.where(effective_excluded == false())
+    if f.quality == "none":
+        stmt = stmt.where(effective_quality.is_(None))
+    elif f.quality is not None:
+        stmt = stmt.where(effective_quality == f.quality)
     return stmt
 
 
@@ -178,7 +222,9 @@ def demonstrations_by_ids(db: Session, ids: Sequence[str]) -> list[Demonstration
     for start in range(0, len(wanted), 500):
         chunk = wanted[start : start + 500]
         games = {g for g, _ in chunk}
-        stmt = _filtered(select(EpisodeRecord, GameRecord, Player.name), DemoFilter()).where(GameRecord.id.in_(games))
+        stmt = _filtered(select(EpisodeRecord, GameRecord, Player.name), DemoFilter(include_excluded=True)).where(
+            GameRecord.id.in_(games)
+        )
         keys = set(chunk)
         for e, g, name in db.execute(stmt):
             if (g.id, e.index) in keys:

@@ -42,6 +42,7 @@ def _summary(d: Demonstration) -> dict[str, Any]:
         "length": d.length,
         "start_tick": int(d.arrays["t"][0]),
         "window_middle": float(d.arrays["y"][0] - d.arrays["dy"][0]),  # what an import can know of it
+        "label": {"excluded": False, "quality": None, "reason": "", "source": None},  # none yet
     }
 
 
@@ -52,25 +53,29 @@ def _items(body: dict[str, Any]) -> list[dict[str, Any]]:
 
 
 def test_the_list_filters_and_pages_in_import_order(client: TestClient) -> None:
-    every = client.get("/api/demonstrations", params={"limit": 500}).json()
+    every = client.get("/api/demonstrations", params={"limit": 500}, headers=AUTH).json()
     assert (every["total"], every["limit"], every["offset"]) == (len(ANN) + len(BOB), 500, 0)
     assert _items(every) == [_summary(d) for d in ANN + BOB]
-    page = client.get("/api/demonstrations", params={"limit": 2, "offset": 1}).json()
+    page = client.get("/api/demonstrations", params={"limit": 2, "offset": 1}, headers=AUTH).json()
     assert (page["total"], page["limit"], page["offset"]) == (len(ANN) + len(BOB), 2, 1)
     assert _items(page) == [_summary(d) for d in (ANN + BOB)[1:3]]
-    bots = client.get("/api/demonstrations", params={"source": "bot", "success": "true", "limit": 500}).json()
+    bots = client.get(
+        "/api/demonstrations", params={"source": "bot", "success": "true", "limit": 500}, headers=AUTH
+    ).json()
     assert _items(bots) == [_summary(d) for d in BOB if d.success]
-    ann = client.get("/api/demonstrations", params={"player": "ann", "min_length": 81, "limit": 500}).json()
+    ann = client.get(
+        "/api/demonstrations", params={"player": "ann", "min_length": 81, "limit": 500}, headers=AUTH
+    ).json()
     assert _items(ann) == [_summary(d) for d in ANN if d.length >= 81]
-    one = client.get("/api/demonstrations", params={"game_id": "game-bob"}).json()
+    one = client.get("/api/demonstrations", params={"game_id": "game-bob"}, headers=AUTH).json()
     assert one["total"] == len(BOB)
-    future = client.get("/api/demonstrations", params={"since": "2999-01-01T00:00:00"}).json()
+    future = client.get("/api/demonstrations", params={"since": "2999-01-01T00:00:00"}, headers=AUTH).json()
     assert future == {"total": 0, "limit": 50, "offset": 0, "items": []}
 
 
 def test_one_demonstration_comes_with_its_trajectory(client: TestClient) -> None:
     d = ANN[1]
-    body = client.get(f"/api/demonstrations/{d.episode_id}").json()
+    body = client.get(f"/api/demonstrations/{d.episode_id}", headers=AUTH).json()
     assert isinstance(body.pop("created_at"), str)
     assert body == {
         **_summary(d),
@@ -82,7 +87,7 @@ def test_one_demonstration_comes_with_its_trajectory(client: TestClient) -> None
 
 def test_a_game_has_its_seed_and_input_log(client: TestClient) -> None:
     game = GAMES["game-ann"]
-    body = client.get("/api/games/game-ann").json()
+    body = client.get("/api/games/game-ann", headers=AUTH).json()
     assert {k: body[k] for k in ("game_id", "source", "seed", "flap_ticks", "episodes")} == {
         "game_id": "game-ann",
         "source": "human",
@@ -93,15 +98,15 @@ def test_a_game_has_its_seed_and_input_log(client: TestClient) -> None:
 
 
 def test_the_jsonl_export_is_the_imported_file(client: TestClient) -> None:
-    r = client.get("/api/demonstrations/export.jsonl", params={"player": "ann"})
+    r = client.get("/api/demonstrations/export.jsonl", params={"player": "ann"}, headers=AUTH)
     assert r.headers["content-type"] == "application/x-ndjson"
     assert r.headers["content-disposition"] == 'attachment; filename="demonstrations.jsonl"'
     assert r.text == dumps(ANN)
-    assert dumps(loads(client.get("/api/demonstrations/export.jsonl").text)) == dumps(ANN + BOB)
+    assert dumps(loads(client.get("/api/demonstrations/export.jsonl", headers=AUTH).text)) == dumps(ANN + BOB)
 
 
 def test_the_npz_export_holds_the_same_arrays(client: TestClient) -> None:
-    r = client.get("/api/demonstrations/export.npz", params={"source": "bot"})
+    r = client.get("/api/demonstrations/export.npz", params={"source": "bot"}, headers=AUTH)
     assert r.headers["content-type"] == "application/octet-stream"
     npz = np.load(io.BytesIO(r.content))
     assert list(npz["episode_id"]) == [d.episode_id for d in BOB]
@@ -136,7 +141,7 @@ def test_a_bad_import_names_its_line_and_stores_nothing(client: TestClient) -> N
         error("conflict", "games already stored: ['game-ann']", game_ids=["game-ann"]),
     )
     assert client.get("/api/stats").json() == before
-    assert client.get("/api/games/game-new").status_code == 404
+    assert client.get("/api/games/game-new", headers=AUTH).status_code == 404
 
 
 def test_an_import_over_the_limit_is_413(tmp_path: Path) -> None:
@@ -149,7 +154,7 @@ def test_delete_removes_one_episode(client: TestClient) -> None:
     target = BOB[-1].episode_id
     r = client.delete(f"/api/demonstrations/{target}", headers=AUTH)
     assert (r.status_code, r.json()) == (200, {"deleted": target})
-    r = client.get(f"/api/demonstrations/{target}")
+    r = client.get(f"/api/demonstrations/{target}", headers=AUTH)
     assert (r.status_code, r.json()) == (404, error("not_found", f"no demonstration {target!r}"))
     r = client.delete(f"/api/demonstrations/{target}", headers=AUTH)
     assert (r.status_code, r.json()) == (404, error("not_found", f"no demonstration {target!r}"))

@@ -14,7 +14,7 @@ from starlette.websockets import WebSocketDisconnect
 
 from demoshape.core.demonstrator import Demonstrator, Skill, view_of
 from demoshape.core.flappy import Course, Game, Physics
-from tests.api.conftest import TICK_RATE, TestClient, new_session, open_client, play_path, socket_error
+from tests.api.conftest import AUTH, TICK_RATE, TestClient, new_session, open_client, play_path, socket_error
 
 PHYSICS = Physics(tick_rate=TICK_RATE)
 TUBES_AHEAD = 3
@@ -173,7 +173,7 @@ def test_a_game_played_frame_by_frame_equals_its_replay_and_is_stored(client: Te
     assert [s["t"] for s in states] == list(range(1, len(states) + 1))  # one state per tick, none skipped
 
     gid = mirror.game_id
-    g = client.get(f"/api/games/{gid}").json()
+    g = client.get(f"/api/games/{gid}", headers=AUTH).json()
     assert g == {
         "game_id": gid,
         "session_id": session["session_id"],
@@ -189,10 +189,10 @@ def test_a_game_played_frame_by_frame_equals_its_replay_and_is_stored(client: Te
         "ended_at": g["ended_at"],
     }
     first = mirror.game.episodes[0]
-    d = client.get(f"/api/demonstrations/{gid}:0").json()
+    d = client.get(f"/api/demonstrations/{gid}:0", headers=AUTH).json()
     assert d["trajectory"] == first.arrays()
     assert (d["player"], d["success"], d["complete"], d["length"]) == ("player-one", True, True, first.length)
-    last = client.get(f"/api/demonstrations/{gid}:{len(mirror.game.episodes) - 1}").json()
+    last = client.get(f"/api/demonstrations/{gid}:{len(mirror.game.episodes) - 1}", headers=AUTH).json()
     assert (last["success"], last["complete"]) == (False, False)
 
 

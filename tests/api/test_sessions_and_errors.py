@@ -109,8 +109,8 @@ def test_a_bad_session_request_is_422_with_the_field_named(client: TestClient, b
             422,
             error(
                 "unknown_parameter",
-                "unknown query parameter 'sucess'; this operation takes game_id, limit, min_length, offset, player, "
-                "since, source, success, until",
+                "unknown query parameter 'sucess'; this operation takes excluded, game_id, include_excluded, limit, "
+                "min_length, offset, player, quality, session, since, source, success, until",
             ),
         ),
         (
@@ -122,7 +122,7 @@ def test_a_bad_session_request_is_422_with_the_field_named(client: TestClient, b
     ],
 )
 def test_errors_are_json_with_a_code(client: TestClient, method: str, path: str, status: int, body: Any) -> None:
-    r = client.request(method, path)
+    r = client.request(method, path, headers=AUTH)  # the demonstrations and games need a token (people's data)
     assert (r.status_code, r.json()) == (status, body)
     assert r.headers["content-type"] == "application/json"
     assert r.headers["x-content-type-options"] == "nosniff"

@@ -25,7 +25,7 @@ from demoshape.server.api.job_schemas import AnalysisIn, AnalysisList, AnalysisO
 from demoshape.server.api.types import MAX_INT, Id
 from demoshape.server.errors import ApiError, responses
 from demoshape.server.jobs import work
-from demoshape.storage import data, jobs
+from demoshape.storage import data, jobs, labels, withdrawal
 from demoshape.storage.models import Analysis
 
 router = APIRouter(tags=["jobs"], dependencies=[Researcher])
@@ -62,6 +62,7 @@ def submit_analysis(body: AnalysisIn, db: DbDep, idempotency_key: IdempotencyKey
         "beacon_seed": body.beacon_seed,
         "agent": agent.to_dict(),
         "episode_ids": ids,
+        "labels": labels.selection_state(db, ids),  # excluded episodes were left out: the state it used
         "request_hash": digest,
     }
     job_id = jobs.new_id()
@@ -90,9 +91,14 @@ def list_analyses(
     db: DbDep, limit: Annotated[int, Query(ge=1, le=500)] = 50, offset: Annotated[int, Query(ge=0, le=MAX_INT)] = 0
 ) -> Any:
     total, rows = jobs.list_analyses(db, limit, offset)
+    marks = withdrawal.marks_of(db, "analysis", [r.id for r in rows])
     return {
         "total": total,
-        "items": [analysis_document(r, jobs.get_job(db, r.job_id) if r.job_id else None, False) for r in rows],
+        "items": [
+            analysis_document(r, jobs.get_job(db, r.job_id) if r.job_id else None, False)
+            | {"withdrawn": marks.get(r.id)}
+            for r in rows
+        ],
     }
 
 
@@ -105,4 +111,5 @@ def list_analyses(
 )
 def get_analysis(analysis_id: Id, db: DbDep) -> Any:
     row = get_or_404(db, Analysis, analysis_id, "analysis")
-    return analysis_document(row, jobs.get_job(db, row.job_id) if row.job_id else None, True)
+    doc = analysis_document(row, jobs.get_job(db, row.job_id) if row.job_id else None, True)
+    return doc | {"withdrawn": withdrawal.marks_of(db, "analysis", [row.id]).get(row.id)}

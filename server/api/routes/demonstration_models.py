@@ -2,9 +2,24 @@
 
 from __future__ import annotations
 
+from typing import Literal
+
 from pydantic import BaseModel, Field
 
 from demoshape.server.api.types import Number, Source
+
+Quality = Literal["good", "ok", "poor"]
+"""A label's quality: ``demoshape.storage.models.QUALITIES`` (a test keeps the two equal)."""
+QualityFilter = Literal["good", "ok", "poor", "none"]
+
+
+class LabelState(BaseModel):
+    """An episode's effective label (``docs/curation.md``): its own where set, else its game's."""
+
+    excluded: bool
+    quality: str | None = Field(description="good, ok, poor or null")
+    reason: str
+    source: str | None = Field(description="which label decided: episode, game, or null (none)")
 
 
 class DemonstrationSummary(BaseModel):
@@ -21,6 +36,7 @@ class DemonstrationSummary(BaseModel):
     start_tick: int
     window_middle: float
     created_at: str | None = Field(description="ISO 8601")
+    label: LabelState | None = Field(None, description="researchers only; null for a session token")
 
 
 class DemonstrationPage(BaseModel):

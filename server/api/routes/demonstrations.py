@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import io
 from collections.abc import Iterator
 from datetime import datetime
@@ -16,6 +17,7 @@ from sqlalchemy.orm import Session
 
 from demoshape.core.demos_format import Demonstration, DemosFormatError, dumps, iter_lines, loads
 from demoshape.core.flappy import TRAJECTORY_FIELDS
+from demoshape.server.api.access import Reader, ReaderDep
 from demoshape.server.api.deps import DbDep, Researcher, get_or_404
 from demoshape.server.api.routes.demonstration_models import (
     Deleted,
@@ -24,10 +26,12 @@ from demoshape.server.api.routes.demonstration_models import (
     DemonstrationSummary,
     GameOut,
     Imported,
+    LabelState,
+    QualityFilter,
 )
 from demoshape.server.api.types import MAX_INT, MAX_PAGE, NO_NUL, Offset, Source, Text
 from demoshape.server.errors import ApiError, responses
-from demoshape.storage import data
+from demoshape.storage import data, labels
 from demoshape.storage.models import EpisodeRecord, GameRecord
 
 router = APIRouter(tags=["demonstrations"])
@@ -58,6 +62,12 @@ def _filter(
     until: IsoDate = None,
     min_length: Annotated[int | None, Query(ge=0, le=MAX_INT)] = None,
     game_id: Text = None,
+    session: Annotated[str | None, Query(pattern=NO_NUL, max_length=64, description="a session id")] = None,
+    include_excluded: Annotated[bool, Query(description="list the excluded episodes too")] = False,
+    excluded: Annotated[bool | None, Query(description="only the excluded (true) or included (false)")] = None,
+    quality: Annotated[
+        QualityFilter | None, Query(description="only this effective quality; none: without one")
+    ] = None,
 ) -> data.DemoFilter:
     return data.DemoFilter(
         player=player,
@@ -67,10 +77,28 @@ def _filter(
         until=until,
         min_length=min_length,
         game_id=game_id,
+        session_id=session,
+        include_excluded=include_excluded,
+        excluded=excluded,
+        quality=quality,
     )
 
 
 FilterDep = Annotated[data.DemoFilter, Depends(_filter)]
+
+
+def _readable(f: data.DemoFilter, who: Reader) -> data.DemoFilter:
+    """A player reads all of their own session's episodes, whatever a researcher labelled them."""
+    who.check_session(f.session_id)
+    if who.researcher:
+        return f
+    return dataclasses.replace(f, include_excluded=True, excluded=None, quality=None)
+
+
+def _label(found: labels.Effective | None) -> LabelState:
+    if found is None:
+        return LabelState(excluded=False, quality=None, reason="", source=None)
+    return LabelState(excluded=found.excluded, quality=found.quality, reason=found.reason, source=found.source)
 
 
 def _summary(e: EpisodeRecord, g: GameRecord, player: str) -> dict[str, Any]:
@@ -100,27 +128,40 @@ def _parse_id(episode_id: str) -> tuple[str, int]:
     return parts
 
 
-@router.get("/demonstrations", response_model=DemonstrationPage, responses=responses(422))
+READ = responses(401, 403, 422)
+"""What a read of people's data can answer besides its 200."""
+
+
+@router.get("/demonstrations", response_model=DemonstrationPage, responses=READ)
 def list_demonstrations(
     db: DbDep,
     f: FilterDep,
+    who: ReaderDep,
     limit: Annotated[int, Query(ge=1, le=MAX_PAGE)] = 50,
     offset: Offset = 0,
 ) -> DemonstrationPage:
-    """Stored episodes matching the filters, oldest first, one page at a time."""
+    """Stored episodes matching the filters, oldest first, one page at a time (excluded ones only with
+    ``include_excluded`` or ``excluded=true``). Researcher token, or a session token with ``session=``."""
+    f = _readable(f, who)
     total = data.count_demonstrations(db, f)
     rows = data.list_demonstrations(db, f, limit=limit, offset=offset)
-    items = [DemonstrationSummary.model_validate(_summary(*r)) for r in rows]
+    found = labels.effective(db, [(g.id, e.index) for e, g, _ in rows]) if who.researcher else {}
+    items = []
+    for e, g, name in rows:
+        label = _label(found.get((g.id, e.index))) if who.researcher else None
+        items.append(DemonstrationSummary.model_validate(_summary(e, g, name) | {"label": label}))
     return DemonstrationPage(total=total, limit=limit, offset=offset, items=items)
 
 
 @router.get(
     "/demonstrations/export.jsonl",
     response_class=StreamingResponse,
-    responses={200: {"content": {"application/x-ndjson": {}}, "description": "JSON Lines"}, **responses(422)},
+    responses={200: {"content": {"application/x-ndjson": {}}, "description": "JSON Lines"}, **READ},
 )
-def export_jsonl(request: Request, f: FilterDep) -> StreamingResponse:
-    """The matching episodes in the demonstrations JSON Lines format (``docs/formats.md``)."""
+def export_jsonl(request: Request, f: FilterDep, who: ReaderDep) -> StreamingResponse:
+    """The matching episodes in the demonstrations JSON Lines format (``docs/formats.md``); the access and
+    filters of the list."""
+    f = _readable(f, who)
     sessions = request.app.state.sessions
 
     def lines() -> Iterator[bytes]:
@@ -144,10 +185,11 @@ def export_jsonl(request: Request, f: FilterDep) -> StreamingResponse:
 @router.get(
     "/demonstrations/export.npz",
     response_class=Response,
-    responses={200: {"content": {"application/octet-stream": {}}, "description": "NumPy .npz"}, **responses(422)},
+    responses={200: {"content": {"application/octet-stream": {}}, "description": "NumPy .npz"}, **READ},
 )
-def export_npz(db: DbDep, f: FilterDep) -> Response:
+def export_npz(db: DbDep, f: FilterDep, who: ReaderDep) -> Response:
     """The matching episodes as one NumPy ``.npz``: concatenated per-tick arrays and per-episode columns."""
+    f = _readable(f, who)
     demos = list(data.iter_demonstrations(db, f))
     offsets = np.zeros(len(demos) + 1, dtype=np.int64)
     offsets[1:] = np.cumsum([d.length for d in demos])
@@ -274,17 +316,20 @@ def _check_consistent(text: str, demos: list[Demonstration]) -> None:
                 )
 
 
-@router.get("/demonstrations/{episode_id}", response_model=DemonstrationOut, responses=responses(404))
-def get_demonstration(episode_id: EpisodeId, db: DbDep) -> DemonstrationOut:
-    """One episode with its game's seed and physics and its per-tick trajectory."""
+@router.get("/demonstrations/{episode_id}", response_model=DemonstrationOut, responses=responses(401, 403, 404))
+def get_demonstration(episode_id: EpisodeId, db: DbDep, who: ReaderDep) -> DemonstrationOut:
+    """One episode with its game's seed and physics and its per-tick trajectory (a session token: its own)."""
     game_id, index = _parse_id(episode_id)
     row = data.get_demonstration(db, game_id, index)
     if row is None:
         raise ApiError(404, "not_found", f"no demonstration {episode_id!r}")
     e, g, player = row
+    who.check_owner(g.session_id)
+    label = _label(labels.effective(db, [(g.id, e.index)]).get((g.id, e.index))) if who.researcher else None
     return DemonstrationOut.model_validate(
         _summary(e, g, player)
         | {
+            "label": label,
             "seed": g.seed,
             "physics": g.physics,
             "trajectory": {name: values.tolist() for name, values in data.arrays_of(e).items()},
@@ -306,10 +351,11 @@ def delete_demonstration(episode_id: EpisodeId, db: DbDep) -> Deleted:
     return Deleted(deleted=episode_id)
 
 
-@router.get("/games/{game_id}", response_model=GameOut, responses=responses(404))
-def get_game(game_id: GameId, db: DbDep) -> GameOut:
-    """A game's seed, physics, input log and how it ended."""
+@router.get("/games/{game_id}", response_model=GameOut, responses=responses(401, 403, 404))
+def get_game(game_id: GameId, db: DbDep, who: ReaderDep) -> GameOut:
+    """A game's seed, physics, input log and how it ended (a session token: its own)."""
     g = get_or_404(db, GameRecord, game_id, "game", shown=None)
+    who.check_owner(g.session_id)
     return GameOut.model_validate(
         {
             "game_id": g.id,

@@ -24,7 +24,7 @@ from demoshape.server.api.run_config import run_config
 from demoshape.server.api.types import MAX_INT, Id
 from demoshape.server.errors import ApiError, responses
 from demoshape.server.jobs import work
-from demoshape.storage import jobs
+from demoshape.storage import jobs, labels, withdrawal
 from demoshape.storage.models import Run
 
 router = APIRouter(tags=["jobs"], dependencies=[Researcher])
@@ -49,6 +49,8 @@ def submit_run(body: RunIn, db: DbDep, idempotency_key: IdempotencyKey = None) -
         "episode_ids": ids,
         "request_hash": digest,
     }
+    if ids is not None:
+        params["labels"] = labels.selection_state(db, ids)
     run = jobs.create_run(
         db,
         name=body.name or f"{config.maze}: {', '.join(config.conditions)}",
@@ -73,7 +75,11 @@ def list_runs(
     db: DbDep, limit: Annotated[int, Query(ge=1, le=500)] = 50, offset: Annotated[int, Query(ge=0, le=MAX_INT)] = 0
 ) -> Any:
     total, rows = jobs.list_runs(db, limit, offset)
-    return {"total": total, "items": [run_document(r, jobs.get_job(db, r.job_id) if r.job_id else None) for r in rows]}
+    marks = withdrawal.marks_of(db, "run", [r.id for r in rows])
+    items = [
+        run_document(r, jobs.get_job(db, r.job_id) if r.job_id else None) | {"withdrawn": marks.get(r.id)} for r in rows
+    ]
+    return {"total": total, "items": items}
 
 
 def _run(db: DbDep, run_id: str) -> Run:
@@ -89,7 +95,8 @@ def _run(db: DbDep, run_id: str) -> Run:
 )
 def get_run(run_id: Id, db: DbDep) -> Any:
     row = _run(db, run_id)
-    return run_document(row, jobs.get_job(db, row.job_id) if row.job_id else None)
+    doc = run_document(row, jobs.get_job(db, row.job_id) if row.job_id else None)
+    return doc | {"withdrawn": withdrawal.marks_of(db, "run", [row.id]).get(row.id)}
 
 
 @router.get(

@@ -23,7 +23,7 @@ from demoshape.server.api.job_schemas import JobOut, RunIn, SweepIn, SweepList, 
 from demoshape.server.api.run_config import MAX_WORK, run_config
 from demoshape.server.api.types import MAX_INT, Id
 from demoshape.server.errors import ApiError, responses
-from demoshape.storage import data, jobs, sweeps
+from demoshape.storage import data, jobs, labels, sweeps, withdrawal
 from demoshape.storage.models import JobKind, Sweep
 
 router = APIRouter(tags=["jobs"], dependencies=[Researcher])
@@ -91,6 +91,8 @@ def submit_sweep(body: SweepIn, db: DbDep, idempotency_key: IdempotencyKey = Non
         "episode_ids": ids,
         "request_hash": digest,
     }
+    if ids is not None:
+        params["labels"] = labels.selection_state(db, ids)
     if body.grid is not None:
         params["grid"] = {k: [_jsonable(v) for v in vals] for k, vals in body.grid.items()}
     else:
@@ -116,8 +118,10 @@ def list_sweeps(
     db: DbDep, limit: Annotated[int, Query(ge=1, le=500)] = 50, offset: Annotated[int, Query(ge=0, le=MAX_INT)] = 0
 ) -> Any:
     total, rows = sweeps.list_sweeps(db, limit, offset)
+    marks = withdrawal.marks_of(db, "sweep", [r.id for r in rows])
     items = [
         sweep_document(r, jobs.get_job(db, r.job_id) if r.job_id else None, None, sweeps.cell_counts(db, r.id))
+        | {"withdrawn": marks.get(r.id)}
         for r in rows
     ]
     return {"total": total, "items": items}
@@ -133,4 +137,5 @@ def get_sweep(sweep_id: Id, db: DbDep) -> Any:
     row = get_or_404(db, Sweep, sweep_id, "sweep")
     cells = sweeps.cells_of(db, row.id)
     done = sum(c.run_id is not None for c in cells)
-    return sweep_document(row, jobs.get_job(db, row.job_id) if row.job_id else None, cells, (done, len(cells)))
+    doc = sweep_document(row, jobs.get_job(db, row.job_id) if row.job_id else None, cells, (done, len(cells)))
+    return doc | {"withdrawn": withdrawal.marks_of(db, "sweep", [row.id]).get(row.id)}
