@@ -81,7 +81,10 @@ async function reconcileLostGames() {
     await new Promise((r) => setTimeout(r, delay));
     for (const gameId of ids) {
       try {
-        const res = await fetch(`/api/demonstrations?game_id=${encodeURIComponent(gameId)}&limit=500`);
+        // the player's own session only: its session token, and the session named (docs/server.md)
+        const s = app.session;
+        const q = `game_id=${encodeURIComponent(gameId)}&session=${encodeURIComponent(s.session_id)}&limit=500`;
+        const res = await fetch(`/api/demonstrations?${q}`, { headers: { Authorization: `Bearer ${s.token}` } });
         if (!res.ok) continue;
         const body = await res.json();
         for (const item of body.items) countEpisode(item.episode_id, item.success);

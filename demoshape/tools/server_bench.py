@@ -13,6 +13,7 @@ import argparse
 import asyncio
 import contextlib
 import json
+import os
 import subprocess
 import sys
 import tempfile
@@ -74,13 +75,15 @@ def run_server_bench(server_url: str | None, bots: int, seconds: float, as_json:
     """K bots for T seconds; exit code 0 when the targets hold (>= 29.5 ticks/s, p99 <= 50 ms, none lost)."""
     proc = None
     tmp = None
+    token = os.environ.get("DEMOSHAPE_RESEARCHER_TOKEN")  # a running server's, to count the stored episodes
     if server_url is None:
         tmp = tempfile.TemporaryDirectory(prefix="demoshape-bench-")
         port = free_port()
-        proc = start_server(Path(tmp.name), port, env={"DEMOSHAPE_RESEARCHER_TOKEN": uuid.uuid4().hex})
+        token = uuid.uuid4().hex
+        proc = start_server(Path(tmp.name), port, env={"DEMOSHAPE_RESEARCHER_TOKEN": token})
         server_url = f"http://127.0.0.1:{port}"
     try:
-        return _bench(server_url.rstrip("/"), bots, seconds, as_json)
+        return _bench(server_url.rstrip("/"), bots, seconds, as_json, token)
     finally:
         if proc is not None:
             proc.terminate()
@@ -92,7 +95,7 @@ def run_server_bench(server_url: str | None, bots: int, seconds: float, as_json:
             tmp.cleanup()
 
 
-def _bench(url: str, bots: int, seconds: float, as_json: bool) -> int:
+def _bench(url: str, bots: int, seconds: float, as_json: bool, token: str | None) -> int:
     player = f"bench-{uuid.uuid4().hex[:8]}"
     workers = max(1, -(-bots // WORKER_BOTS))
     shares = [bots // workers + (1 if i < bots % workers else 0) for i in range(workers)]
@@ -128,7 +131,10 @@ def _bench(url: str, bots: int, seconds: float, as_json: bool) -> int:
             break
         time.sleep(0.1)
         health = httpx.get(f"{url}/api/health", timeout=30).json()
-    in_db = httpx.get(f"{url}/api/demonstrations", params={"player": player, "limit": 1}, timeout=60).json()["total"]
+    auth = {"Authorization": f"Bearer {token}"} if token else {}  # the demonstrations need the researcher token
+    in_db = httpx.get(
+        f"{url}/api/demonstrations", params={"player": player, "limit": 1}, headers=auth, timeout=60
+    ).json()["total"]
     rates = np.array([r for res in results for r in res["rates"]], dtype=float)
     lat = np.array([x for res in results for x in res["latencies"]], dtype=float) * 1000
     finished = sum(res["finished"] for res in results)

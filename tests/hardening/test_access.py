@@ -29,9 +29,16 @@ RESEARCHER_OPS = [
     (method.upper(), path)
     for path, item in OPENAPI["paths"].items()
     for method, op in item.items()
-    if op.get("security")
+    if op.get("security") and not any("session" in s for s in op["security"])
 ]
 """Every operation the schema marks as needing the researcher token."""
+PEOPLE_READS = [
+    (method.upper(), path)
+    for path, item in OPENAPI["paths"].items()
+    for method, op in item.items()
+    if any("session" in s for s in op.get("security", []))
+]
+"""The reads of people's data: the researcher token, or a player's session token for their own session."""
 
 
 @pytest.fixture(scope="module")
@@ -45,7 +52,9 @@ def _call(
     c: httpx.Client, method: str, path: str, headers: Mapping[str, str] | Mapping[bytes, bytes]
 ) -> httpx.Response:
     path = path.replace("{episode_id}", "game-x:0").replace("{game_id}", "game-x")
-    body = b'{"not": "demonstrations"}\n' if method == "POST" else None
+    for name in ("{analysis_id}", "{run_id}", "{sweep_id}"):
+        path = path.replace(name, "0" * 32)
+    body = b'{"not": "demonstrations"}\n' if method in ("POST", "PUT") else None
     return c.request(method, path, headers=headers, content=body)
 
 
@@ -54,6 +63,72 @@ def test_the_schema_marks_the_researcher_operations() -> None:
         ("POST", "/api/demonstrations/import"),
         ("DELETE", "/api/demonstrations/{episode_id}"),
     }
+
+
+def test_the_schema_marks_the_reads_of_peoples_data() -> None:
+    assert set(PEOPLE_READS) == {
+        ("GET", "/api/demonstrations"),
+        ("GET", "/api/demonstrations/export.jsonl"),
+        ("GET", "/api/demonstrations/export.npz"),
+        ("GET", "/api/demonstrations/{episode_id}"),
+        ("GET", "/api/games/{game_id}"),
+    }
+    assert {("PUT", "/api/episodes/{episode_id}/label"), ("POST", "/api/withdrawals"), ("GET", "/api/audit")} <= set(
+        RESEARCHER_OPS
+    )
+    for method, path in PEOPLE_READS:
+        assert OPENAPI["paths"][path][method.lower()]["security"] == [{"researcher": []}, {"session": []}]
+
+
+async def _play_one_game(server: LiveServer, session: dict[str, Any]) -> str:
+    """Start a game, end it at once (its episode in flight is stored incomplete); the game's id."""
+    async with connect(server.play_url(session), compression=None) as ws:
+        assert (await recv_json(ws))["type"] == "hello"
+        await ws.send('{"type":"start"}')
+        game = await recv_type(ws, "game")
+        await recv_type(ws, "state")
+        await ws.send('{"type":"end"}')
+        await recv_type(ws, "over")
+        await recv_type(ws, "stored")
+        return str(game["game_id"])
+
+
+def test_peoples_data_by_token_every_route(server: LiveServer) -> None:
+    """Every read of people's data x {no token, the player's own session token, another player's, the
+    researcher's}: 401, their own session only, 403, everything."""
+    alice, bob = server.session("alice-matrix"), server.session("bob-matrix")
+    game = asyncio.run(_play_one_game(server, alice))
+    own = {"Authorization": f"Bearer {alice['token']}"}
+    other = {"Authorization": f"Bearer {bob['token']}"}
+    mine = {"session": alice["session_id"]}
+    routes = [
+        ("/api/demonstrations", mine),
+        ("/api/demonstrations/export.jsonl", mine),
+        ("/api/demonstrations/export.npz", mine),
+        (f"/api/demonstrations/{game}:0", {}),
+        (f"/api/games/{game}", {}),
+    ]
+    assert len(routes) == len(PEOPLE_READS)
+    with server.client() as c:
+        for path, params in routes:
+            r = c.get(path, params=params)
+            assert (r.status_code, r.json()["error"]["code"]) == (401, "missing_token"), path
+            r = c.get(path, params=params, headers={"Authorization": "Bearer not-a-token"})
+            assert (r.status_code, r.json()["error"]["code"]) == (403, "invalid_token"), path
+            assert c.get(path, params=params, headers=own).status_code == 200, path
+            assert c.get(path, params=params, headers=server.researcher()).status_code == 200, path
+            r = c.get(path, params=params, headers=other)
+            assert (r.status_code, r.json()["error"]["code"]) == (403, "wrong_session"), path
+        listed = c.get("/api/demonstrations", params=mine, headers=own).json()
+        assert [i["game_id"] for i in listed["items"]] == [game] and listed["items"][0]["label"] is None
+        assert c.get("/api/demonstrations", params=mine, headers=server.researcher()).json()["total"] == 1
+        for params in ({}, {"session": bob["session_id"]}, {"player": "alice-matrix"}):
+            r = c.get("/api/demonstrations", params=params, headers=own)
+            assert (r.status_code, r.json()["error"]["code"]) == (403, "wrong_session"), params
+        assert c.get("/api/demonstrations", params={"session": bob["session_id"]}, headers=other).json()["total"] == 0
+        for path in ("/api/demonstrations", "/api/games/x"):
+            r = c.get(path)
+            assert r.headers["www-authenticate"] == "Bearer"
 
 
 def test_every_researcher_operation_refuses_missing_wrong_and_player_tokens(server: LiveServer) -> None:
@@ -263,7 +338,7 @@ def test_player_text_comes_back_as_json_only(server: LiveServer) -> None:
     assert asyncio.run(main())["player"] == name
     with server.client() as c:
         for path in ("/api/stats", "/api/demonstrations?player=" + name, "/api/health", "/api/games/<b>"):
-            r = c.get(path)
+            r = c.get(path, headers=server.researcher())
             assert r.headers["content-type"].startswith("application/json"), path
             assert r.headers["x-content-type-options"] == "nosniff", path
 

@@ -94,7 +94,7 @@ def test_analysis_then_run_equals_reproduce_with_the_same_demonstrations(server:
     _assert_monotone(seen)
     with server.client() as c:
         served = c.get(final["links"]["results"], headers=server.researcher()).json()
-        export = c.get("/api/demonstrations/export.jsonl", params={"success": "true"}).text
+        export = c.get("/api/demonstrations/export.jsonl", params={"success": "true"}, headers=server.researcher()).text
     assert "partial" not in served
 
     demos_file = tmp_path / "export.jsonl"

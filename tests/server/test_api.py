@@ -46,18 +46,22 @@ def test_health_openapi_docs_and_web(server: LiveServer) -> None:
 
 def test_list_filter_paginate(filled: LiveServer) -> None:
     with filled.client() as c:
-        everything = c.get("/api/demonstrations", params={"limit": 500}).json()
-        ann = c.get("/api/demonstrations", params={"player": "ann", "limit": 500}).json()
-        bots = c.get("/api/demonstrations", params={"source": "bot", "success": "true"}).json()
+        everything = c.get("/api/demonstrations", params={"limit": 500}, headers=filled.researcher()).json()
+        ann = c.get("/api/demonstrations", params={"player": "ann", "limit": 500}, headers=filled.researcher()).json()
+        bots = c.get(
+            "/api/demonstrations", params={"source": "bot", "success": "true"}, headers=filled.researcher()
+        ).json()
         assert ann["total"] > 0 and all(i["player"] == "ann" for i in ann["items"])
         assert bots["total"] > 0 and all(i["source"] == "bot" and i["success"] for i in bots["items"])
-        page = c.get("/api/demonstrations", params={"limit": 2, "offset": 1}).json()
+        page = c.get("/api/demonstrations", params={"limit": 2, "offset": 1}, headers=filled.researcher()).json()
         assert [i["episode_id"] for i in page["items"]] == [i["episode_id"] for i in everything["items"][1:3]]
-        long = c.get("/api/demonstrations", params={"min_length": 81}).json()
+        long = c.get("/api/demonstrations", params={"min_length": 81}, headers=filled.researcher()).json()
         assert long["total"] == sum(i["length"] >= 81 for i in everything["items"])
-        future = c.get("/api/demonstrations", params={"since": "2999-01-01T00:00:00"}).json()
+        future = c.get(
+            "/api/demonstrations", params={"since": "2999-01-01T00:00:00"}, headers=filled.researcher()
+        ).json()
         assert future["total"] == 0
-        bad = c.get("/api/demonstrations", params={"limit": 0})
+        bad = c.get("/api/demonstrations", params={"limit": 0}, headers=filled.researcher())
         assert bad.status_code == 422
         _is_error(bad.json(), "invalid_request")
 
@@ -65,21 +69,21 @@ def test_list_filter_paginate(filled: LiveServer) -> None:
 def test_one_demonstration_with_its_trajectory(filled: LiveServer) -> None:
     game = play(11, 12, max_ticks=3000)
     with filled.client() as c:
-        d = c.get("/api/demonstrations/game-ann:1").json()
+        d = c.get("/api/demonstrations/game-ann:1", headers=filled.researcher()).json()
         assert d["trajectory"]["y"] == game.episodes[1].y and d["seed"] == 11
-        missing = c.get("/api/demonstrations/game-ann:999")
+        missing = c.get("/api/demonstrations/game-ann:999", headers=filled.researcher())
         assert missing.status_code == 404
         _is_error(missing.json(), "not_found")
-        _is_error(c.get("/api/demonstrations/garbage").json(), "not_found")
+        _is_error(c.get("/api/demonstrations/garbage", headers=filled.researcher()).json(), "not_found")
 
 
 def test_export_jsonl_round_trips_and_npz(filled: LiveServer) -> None:
     with filled.client() as c:
-        text = c.get("/api/demonstrations/export.jsonl", params={"player": "ann"}).text
+        text = c.get("/api/demonstrations/export.jsonl", params={"player": "ann"}, headers=filled.researcher()).text
         demos = loads(text)
         want = from_game(play(11, 12, max_ticks=3000), "game-ann", "ann", "human")
         assert dumps(demos) == dumps(want)
-        raw = c.get("/api/demonstrations/export.npz", params={"player": "ann"}).content
+        raw = c.get("/api/demonstrations/export.npz", params={"player": "ann"}, headers=filled.researcher()).content
         npz = np.load(io.BytesIO(raw))
         assert list(npz["episode_id"]) == [d.episode_id for d in want]
         off = npz["offsets"]
@@ -100,7 +104,7 @@ def test_import_with_a_bad_line_stores_nothing(filled: LiveServer) -> None:
         r = c.post("/api/demonstrations/import", content="{oops\n", headers=filled.researcher())
         assert r.status_code == 422 and r.json()["error"]["line"] == 1
         assert c.get("/api/stats").json()["episodes"] == before
-        assert c.get("/api/games/game-new").status_code == 404
+        assert c.get("/api/games/game-new", headers=filled.researcher()).status_code == 404
         clash = good[0].replace("game-new", "game-ann")
         again = c.post("/api/demonstrations/import", content=clash, headers=filled.researcher())
         assert again.status_code == 409
@@ -121,7 +125,7 @@ def test_researcher_actions_need_the_token(filled: LiveServer) -> None:
         assert r.status_code == 403
         r = c.delete("/api/demonstrations/game-bob:0", headers=filled.researcher())
         assert r.status_code == 200 and r.json() == {"deleted": "game-bob:0"}
-        assert c.get("/api/demonstrations/game-bob:0").status_code == 404
+        assert c.get("/api/demonstrations/game-bob:0", headers=filled.researcher()).status_code == 404
 
 
 def test_stats(filled: LiveServer) -> None:

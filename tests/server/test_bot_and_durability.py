@@ -34,9 +34,13 @@ def _bot_then_verify(live: LiveServer, database: str | None, data_dir: Path) -> 
     assert r.returncode == 0, r.stdout + r.stderr
     assert "20 games" in r.stdout
     with live.client() as c:
-        ok = c.get("/api/demonstrations", params={"success": "true", "source": "bot", "limit": 500}).json()
+        ok = c.get(
+            "/api/demonstrations", params={"success": "true", "source": "bot", "limit": 500}, headers=live.researcher()
+        ).json()
         assert ok["total"] > 0 and all(i["success"] for i in ok["items"])
-        demos = loads(c.get("/api/demonstrations/export.jsonl", params={"success": "true"}).text)
+        demos = loads(
+            c.get("/api/demonstrations/export.jsonl", params={"success": "true"}, headers=live.researcher()).text
+        )
         assert len(demos) == ok["total"] and {d.source for d in demos} == {"bot"}
         stats = c.get("/api/stats").json()
         assert stats["games"] == 20
@@ -101,7 +105,7 @@ def test_sigkill_during_20_live_games_loses_no_finished_episode(
     try:
         with live.client() as c:
             for g, eid in acked:
-                d = c.get(f"/api/demonstrations/{eid}")
+                d = c.get(f"/api/demonstrations/{eid}", headers=live.researcher())
                 assert d.status_code == 200, eid
                 tr = d.json()["trajectory"]
                 seen = {t: (y, v) for t, y, v in g.states}
@@ -110,7 +114,7 @@ def test_sigkill_during_20_live_games_loses_no_finished_episode(
                         assert seen[t] == (y, v)
                 assert d.json()["complete"] is True
             for g in games:
-                info = c.get(f"/api/games/{g.game_id}").json()
+                info = c.get(f"/api/games/{g.game_id}", headers=live.researcher()).json()
                 assert info["status"] == ("interrupted" if g.reason is None else "over")
     finally:
         live.stop()

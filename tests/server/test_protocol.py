@@ -73,9 +73,9 @@ def test_a_game_ticks_stores_episodes_and_replays(server: LiveServer) -> None:
             (y, v) for e in rebuilt.episodes for y, v in zip(e.y[1:], e.v[1:], strict=True)
         ]
         with server.client() as c:
-            g = c.get(f"/api/games/{game['game_id']}").json()
+            g = c.get(f"/api/games/{game['game_id']}", headers=server.researcher()).json()
             assert g["flap_ticks"] == flaps and g["episodes"] == over["episodes"]
-            r = c.get(f"/api/demonstrations/{stored[0]['episode_id']}").json()
+            r = c.get(f"/api/demonstrations/{stored[0]['episode_id']}", headers=server.researcher()).json()
             assert r["player"] == "alice" and r["source"] == "human"
             assert r["trajectory"]["y"] == rebuilt.episodes[0].y
 

@@ -81,8 +81,8 @@ class LiveServer:
         wait_healthy(self.url, self.proc)
 
     def get(self, path: str, **params: Any) -> Any:
-        """GET without a token; the JSON body of a 2xx answer."""
-        r = httpx.get(f"{self.url}{path}", params=params, timeout=10.0)
+        """GET with the researcher token (people's data needs it); the JSON body of a 2xx answer."""
+        r = httpx.get(f"{self.url}{path}", params=params, headers=self.researcher(), timeout=10.0)
         r.raise_for_status()
         return r.json()
 
