@@ -154,7 +154,8 @@ def test_errors_are_json_with_a_code(
 ) -> None:
     with server.client() as c:
         kwargs = {"content": body} if isinstance(body, str) else {"json": body} if body is not None else {}
-        r = c.request(method, path, headers={"content-type": "application/json"}, **kwargs)
+        headers = {"content-type": "application/json", **server.researcher()}  # people's data needs the token
+        r = c.request(method, path, headers=headers, **kwargs)
         assert r.status_code == status, r.text
         _is_error(r.json(), code)
 

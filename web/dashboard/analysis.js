@@ -2,6 +2,7 @@
 // the value V that L predicts over a chosen maze.
 import { api, badge, card, el, field, figureCard, fmt, follow, message, onToken, page, param, progressBar, table,
   when } from "./common.js";
+import { labelsRows, showWithdrawn } from "./curation.js";
 
 const id = param("id") || "";
 const main = page("Analysis", "Counts, L and the value it transfers to a maze.");
@@ -49,11 +50,13 @@ async function load() {
   const filterText = [f.player ? `player ${f.player}` : "any player", f.source || "any source",
     f.success ? "successful" : "all episodes"].join(", ");
   const bar = progressBar();
+  showWithdrawn(main, "analysis", a);
   head.replaceChildren(el("h2", { id: "analysis-name" }, a.name || a.id),
     table([], [["filter", filterText], ["demonstrations", fmt(a.params.episode_ids.length)],
       ["radii", a.params.radii.join(", ")], ["beacon seed", String(a.params.beacon_seed)],
       ...Object.entries(a.params.agent || {}).map(([k, v]) => [k.replaceAll("_", " "),
         Array.isArray(v) ? (v.join(", ") || "-") : String(v)]),
+      ...labelsRows(a.params),
       ["created", when(a.created_at)], ["status", a.job ? badge(a.job.status) : "-"]], "kv"),
     a.job && a.job.status !== "succeeded" ? bar.root : "");
   if (a.job && !["succeeded", "failed", "cancelled"].includes(a.job.status)) {

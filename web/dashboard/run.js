@@ -2,6 +2,7 @@
 // value heatmap of a chosen condition, the per-condition numbers and the run's full configuration.
 import { api, badge, card, downloadApi, el, field, figureCard, finished, fmt, message, onToken, page, param,
   progressBar, table } from "./common.js";
+import { showWithdrawn } from "./curation.js";
 import { baselines, HEADERS, scorecardNote, scorecardRows } from "./scorecard.js";
 
 const id = param("id") || "";
@@ -156,6 +157,7 @@ async function load() {
     message(head, err.message);
     return;
   }
+  showWithdrawn(main, "run", run);
   head.replaceChildren(el("h2", { id: "run-name" }, run.name || run.id),
     el("p", { class: "muted" }, `run ${run.id}`, run.analysis_id ? " · demonstrations of " : " · scripted demonstrator",
       run.analysis_id ? el("a", { href: `analysis.html?id=${encodeURIComponent(run.analysis_id)}` }, "its analysis") : ""));
