@@ -41,7 +41,7 @@ async function loadPlayers() {
     const names = [...new Set(doc.items.map((p) => p.player))];
     const keep = player.value;
     player.replaceChildren(el("option", { value: "" }, "all players"),
-      names.map((n) => el("option", { value: n, selected: n === keep }, n)));
+      ...names.map((n) => el("option", { value: n, selected: n === keep }, n)));  // replaceChildren does not flatten
   } catch { /* the banner says why */ }
 }
 
