@@ -10,7 +10,6 @@ and a list or export must then name it (``?session=<session id>``). Anything els
 
 from __future__ import annotations
 
-import re
 import secrets
 from dataclasses import dataclass
 from typing import Annotated
@@ -82,20 +81,19 @@ def reader(
 
 ReaderDep = Annotated[Reader, Depends(reader)]
 
-ACTOR = re.compile(r"^[A-Za-z0-9._@+-][A-Za-z0-9._@+ -]{0,62}$")
-"""An ``X-Demoshape-Actor``: 1-63 letters, digits, ``. _ @ + -`` and inner spaces."""
+ACTOR = r"^[A-Za-z0-9._@+-][A-Za-z0-9._@+ -]{0,62}$"
+"""An ``X-Demoshape-Actor``: 1-63 letters, digits, ``. _ @ + -`` and inner spaces (else 422 ``invalid_request``)."""
 
 
-def actor(x_demoshape_actor: Annotated[str | None, Header(max_length=64)] = None) -> str:
-    """``researcher``, or ``researcher:<name>`` from a valid ``X-Demoshape-Actor`` header (422 otherwise)."""
+def actor(
+    x_demoshape_actor: Annotated[
+        str | None, Header(max_length=63, pattern=ACTOR, description="who is acting, for the audit log")
+    ] = None,
+) -> str:
+    """``researcher``, or ``researcher:<name>`` from the ``X-Demoshape-Actor`` header."""
     if x_demoshape_actor is None:
         return "researcher"
-    name = x_demoshape_actor.strip()
-    if not ACTOR.fullmatch(name):
-        raise ApiError(
-            422, "invalid_actor", "X-Demoshape-Actor: 1 to 63 letters, digits, '._@+-' or spaces (not leading)"
-        )
-    return f"researcher:{name}"
+    return f"researcher:{x_demoshape_actor.strip()}"
 
 
 ActorDep = Annotated[str, Depends(actor)]
