@@ -216,8 +216,9 @@ def test_a_withdrawal_deletes_marks_and_is_idempotent(client: TestClient) -> Non
 @pytest.mark.parametrize(
     ("body", "status", "code"),
     [
-        ({}, 422, "invalid_withdrawal"),
-        ({"player": "a", "session_id": "b"}, 422, "invalid_withdrawal"),
+        ({}, 422, "invalid_request"),
+        ({"player": "a", "session_id": "b"}, 422, "invalid_request"),
+        ({"player": "a", "extra": 1}, 422, "invalid_request"),
         ({"player_id": 0}, 422, "invalid_request"),
         ({"player": ""}, 422, "invalid_request"),
         ({"player": "x" * 65}, 422, "invalid_request"),

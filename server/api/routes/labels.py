@@ -9,7 +9,7 @@ from __future__ import annotations
 from typing import Annotated, Any, Literal
 
 from fastapi import APIRouter, Query
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, ConfigDict, Field
 
 from demoshape.server.api.access import ActorDep
 from demoshape.server.api.deps import DbDep, Researcher
@@ -26,6 +26,8 @@ MAX_REASON = 500
 
 
 class LabelIn(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
     excluded: bool | None = Field(None, description="true: exclude from new analyses; false: include; null: unset")
     quality: Quality | None = Field(None, description="good, ok or poor; null: unset")
     reason: str = Field("", max_length=MAX_REASON, pattern=NO_NUL, description="free text, shown in the audit log")
@@ -92,7 +94,7 @@ def _audit_doc(row: AuditEntry) -> dict[str, Any]:
 @router.put(
     "/episodes/{episode_id}/label",
     response_model=LabelOut,
-    responses=responses(401, 403, 404, 422),
+    responses=responses(400, 401, 403, 404, 422),
     summary="Label one episode (exclude / include, quality, reason); audited",
 )
 def label_episode(episode_id: EpisodeId, body: LabelIn, db: DbDep, actor: ActorDep) -> Any:
@@ -108,7 +110,7 @@ def label_episode(episode_id: EpisodeId, body: LabelIn, db: DbDep, actor: ActorD
 @router.put(
     "/games/{game_id}/label",
     response_model=LabelOut,
-    responses=responses(401, 403, 404, 422),
+    responses=responses(400, 401, 403, 404, 422),
     summary="Label a whole game: applies to each of its episodes without a label of its own; audited",
 )
 def label_game(game_id: GameId, body: LabelIn, db: DbDep, actor: ActorDep) -> Any:

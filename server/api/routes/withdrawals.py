@@ -17,7 +17,7 @@ from typing import Annotated, Any, Literal
 from fastapi import APIRouter, Query, Request
 from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import JSONResponse
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, ConfigDict, Field
 from sqlalchemy.orm import Session
 
 from demoshape import protocol
@@ -42,12 +42,23 @@ UNREACHABLE = [
 """What a withdrawal cannot reach: the server itself writes no export files (only its database and token)."""
 
 
-class WithdrawalIn(BaseModel):
-    """Exactly one of the three."""
+class ByPlayerId(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    player_id: int = Field(ge=1, le=MAX_INT)
 
-    player_id: int | None = Field(None, ge=1, le=MAX_INT)
-    player: str | None = Field(None, min_length=1, max_length=64, pattern=NO_NUL, description="every player so named")
-    session_id: str | None = Field(None, min_length=1, max_length=64, pattern=NO_NUL)
+
+class ByPlayerName(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    player: str = Field(min_length=1, max_length=64, pattern=NO_NUL, description="every player of this name")
+
+
+class BySession(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    session_id: str = Field(min_length=1, max_length=64, pattern=NO_NUL)
+
+
+WithdrawalIn = ByPlayerId | ByPlayerName | BySession
+"""Exactly one of a player id, a player name or a session id."""
 
 
 class MarkedOut(BaseModel):
@@ -99,21 +110,20 @@ def _withdraw(request: Request, body: WithdrawalIn, actor: str) -> tuple[dict[st
 
 
 def _subject(body: WithdrawalIn) -> tuple[str, int | str]:
-    named = (("player_id", body.player_id), ("player", body.player), ("session_id", body.session_id))
-    given: list[tuple[str, int | str]] = [(k, v) for k, v in named if v is not None]
-    if len(given) != 1:
-        raise ApiError(422, "invalid_withdrawal", "name exactly one of player_id, player, session_id")
-    return given[0]
+    if isinstance(body, ByPlayerId):
+        return "player_id", body.player_id
+    if isinstance(body, ByPlayerName):
+        return "player", body.player
+    return "session_id", body.session_id
 
 
 @router.post(
     "/withdrawals",
     response_model=WithdrawalOut,
-    responses=responses(401, 403, 422),
+    responses=responses(400, 401, 403, 422),
     summary="Delete one person's data everywhere; mark what was built on it (idempotent)",
 )
 async def create_withdrawal(body: WithdrawalIn, request: Request, hub: HubDep, actor: ActorDep) -> Any:
-    _subject(body)
     # first their live play stops and the writer drains: nothing of theirs is written after the deletion
     found = await run_in_threadpool(_sessions_named, request, body)
     for conn in hub.forget_sessions(found):
