@@ -8,6 +8,7 @@ from collections.abc import Iterator
 from typing import Any
 
 import pytest
+from starlette.websockets import WebSocketDisconnect
 
 from demoshape.core.demonstrator import play
 from demoshape.core.demos_format import dumps, from_game
@@ -240,3 +241,27 @@ def test_a_withdrawal_by_session_or_player_id(client: TestClient) -> None:
     assert client.post("/api/withdrawals", json={"player": "x"}).json() == error(
         "missing_token", "this action needs Authorization: Bearer <researcher token>"
     )
+
+
+def test_a_withdrawal_during_a_live_game_stops_it_and_leaves_nothing(client: TestClient) -> None:
+    s = new_session(client, "erin")
+    with client.websocket_connect(f"/api/play?session={s['session_id']}&token={s['token']}") as ws:
+        assert ws.receive_json()["type"] == "hello"
+        ws.send_text('{"type":"start"}')
+        game_id = ws.receive_json()["game_id"]
+        while ws.receive_json()["type"] != "state":
+            pass
+        r = client.post("/api/withdrawals", json={"session_id": s["session_id"]}, headers=AUTH)
+        assert r.status_code == 200 and r.json()["report"]["games"] == 1, r.text
+        with pytest.raises(WebSocketDisconnect) as closed:
+            while True:  # states already sent may come first
+                ws.receive_json()
+        assert closed.value.code == 4401
+    assert client.get(f"/api/games/{game_id}", headers=AUTH).status_code == 404
+    assert (
+        client.get("/api/demonstrations", params={"game_id": game_id, "include_excluded": "true"}, headers=AUTH).json()[
+            "total"
+        ]
+        == 0
+    )
+    assert client.get("/api/health").json()["writes_failed"] == 0
