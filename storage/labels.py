@@ -16,7 +16,7 @@ from sqlalchemy import func, select
 from sqlalchemy.orm import Session
 
 from demoshape.storage.data.codec import episode_id, split_episode_id
-from demoshape.storage.data.demonstrations import DemoFilter, _filtered, count_demonstrations
+from demoshape.storage.data.demonstrations import DemoFilter, count_demonstrations, keys_in_games
 from demoshape.storage.models import GAME_LABEL, AuditEntry, EpisodeRecord, GameRecord, Label, utcnow
 
 
@@ -155,10 +155,7 @@ def usable_ids(db: Session, ids: Sequence[str]) -> list[str]:
     games = sorted({g for g, _ in wanted})
     for start in range(0, len(games), 500):
         chunk = games[start : start + 500]
-        stmt = _filtered(select(EpisodeRecord.game_id, EpisodeRecord.index), DemoFilter()).where(
-            EpisodeRecord.game_id.in_(chunk)
-        )
-        keep |= {(g, i) for g, i in db.execute(stmt)}
+        keep |= keys_in_games(db, DemoFilter(), chunk)
     return [episode_id(g, i) for g, i in wanted if (g, i) in keep]
 
 

@@ -17,11 +17,12 @@ from typing import Annotated
 from fastapi import Depends, Header, Request
 from fastapi.security import HTTPBearer
 
-from demoshape.server.api.deps import DbDep, _bearer
+from demoshape.server.api.deps import DbDep
 from demoshape.server.errors import ApiError
 from demoshape.server.play import hash_token
 from demoshape.storage import data
 
+_researcher_bearer = HTTPBearer(auto_error=False, scheme_name="researcher", description="the researcher token")
 _session_bearer = HTTPBearer(
     auto_error=False, scheme_name="session", description="a player's session token: their own session only"
 )
@@ -56,7 +57,7 @@ class Reader:
 def reader(
     request: Request,
     db: DbDep,
-    _researcher: Annotated[object, Depends(_bearer)] = None,
+    _researcher: Annotated[object, Depends(_researcher_bearer)] = None,
     _session: Annotated[object, Depends(_session_bearer)] = None,
 ) -> Reader:
     header = request.headers.get("authorization")

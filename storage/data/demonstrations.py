@@ -95,6 +95,12 @@ def _labelled(stmt: _Select, f: DemoFilter) -> _Select:
     return stmt
 
 
+def keys_in_games(db: Session, f: DemoFilter, game_ids: Sequence[str]) -> set[tuple[str, int]]:
+    """(game id, index) of the episodes of these games that the filter selects."""
+    stmt = _filtered(select(EpisodeRecord.game_id, EpisodeRecord.index), f).where(EpisodeRecord.game_id.in_(game_ids))
+    return {(g, i) for g, i in db.execute(stmt)}
+
+
 def count_demonstrations(db: Session, f: DemoFilter) -> int:
     return int(db.scalar(_filtered(select(func.count(EpisodeRecord.id)), f)) or 0)
 

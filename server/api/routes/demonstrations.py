@@ -1,4 +1,8 @@
-"""Demonstrations (stored episodes): list, one with its trajectory, export, import, delete; and games."""
+"""Demonstrations (stored episodes): list, one with its trajectory, export, import, delete; and games.
+
+Over 350 lines since issue 12 added the label filters and who may read (``access``): the import's whole-file
+checks (``_check_consistent``) are the part to move out next.
+"""
 
 from __future__ import annotations
 

@@ -15,10 +15,10 @@ from demoshape.server.api.access import ActorDep
 from demoshape.server.api.deps import DbDep, Researcher
 from demoshape.server.api.job_documents import iso
 from demoshape.server.api.routes.demonstration_models import Quality
-from demoshape.server.api.routes.demonstrations import EpisodeId, GameId, _parse_id
+from demoshape.server.api.routes.demonstrations import EpisodeId, GameId
 from demoshape.server.api.types import MAX_INT, MAX_PAGE, NO_NUL
 from demoshape.server.errors import ApiError, responses
-from demoshape.storage import labels
+from demoshape.storage import data, labels
 from demoshape.storage.models import GAME_LABEL, AuditEntry, Label
 
 router = APIRouter(tags=["curation"], dependencies=[Researcher])
@@ -98,9 +98,10 @@ def _audit_doc(row: AuditEntry) -> dict[str, Any]:
     summary="Label one episode (exclude / include, quality, reason); audited",
 )
 def label_episode(episode_id: EpisodeId, body: LabelIn, db: DbDep, actor: ActorDep) -> Any:
-    game_id, index = _parse_id(episode_id)
-    if not labels.episode_exists(db, game_id, index):
-        raise ApiError(404, "not_found", f"no demonstration {episode_id[:80]!r}")
+    parts = data.split_episode_id(episode_id)
+    if parts is None or not labels.episode_exists(db, *parts):
+        raise ApiError(404, "not_found", f"no demonstration {episode_id[:80]!r} (ids look like <game_id>:<index>)")
+    game_id, index = parts
     row, entry = labels.set_label(
         db, game_id, index, excluded=body.excluded, quality=body.quality, reason=body.reason, actor=actor
     )
