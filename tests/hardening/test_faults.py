@@ -97,7 +97,7 @@ def test_repeated_sigkill_loses_no_acknowledged_episode(
     try:
         with live.client() as c:
             for eid in sorted(acked)[:: max(1, len(acked) // 40)]:  # a sample over HTTP; all of them below
-                assert c.get(f"/api/demonstrations/{eid}").json()["episode_id"] == eid
+                assert c.get(f"/api/demonstrations/{eid}", headers=live.researcher()).json()["episode_id"] == eid
     finally:
         live.stop()
     engine = make_engine(database)

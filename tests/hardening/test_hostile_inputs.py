@@ -43,7 +43,7 @@ def test_hostile_query_values_and_paths(live: LiveServer) -> None:
         for value in HOSTILE:
             for path in LISTS:
                 for name in QUERY:
-                    _ok(c.get(f"{path}?{name}={value}"), f"{path}?{name}={value}")
+                    _ok(c.get(f"{path}?{name}={value}", headers=live.researcher()), f"{path}?{name}={value}")
                     tried += 1
             for path in (
                 f"/api/games/{value}",
@@ -51,7 +51,7 @@ def test_hostile_query_values_and_paths(live: LiveServer) -> None:
                 f"/api/demonstrations/{value}:1",
                 f"/api/demonstrations/game-ann:{value}",
             ):
-                _ok(c.get(path), path)
+                _ok(c.get(path, headers=live.researcher()), path)  # people's data: past the token check
                 _ok(c.delete(path, headers=live.researcher()), "DELETE " + path)
                 tried += 2
     assert tried == len(HOSTILE) * (len(LISTS) * len(QUERY) + 8)
