@@ -2,6 +2,7 @@
 // sortable table with the intervals, each cell linked to its run. Without ?id= the page lists the sweeps.
 // The numbers are each cell's scorecard summary (GET /api/sweeps/{id}); nothing is computed here but the order.
 import { api, badge, card, el, fmt, follow, message, onToken, page, param, progressBar, table, when } from "./common.js";
+import { showWithdrawn } from "./curation.js";
 
 const main = page("Sweep", "One study per cell of a grid over settings: how the transfer changes with them.");
 const id = param("id");
@@ -127,6 +128,7 @@ function draw() {
 
 async function loadSweep() {
   doc = await api(`/api/sweeps/${encodeURIComponent(id)}`);
+  showWithdrawn(main, "sweep", doc);
   const names = [...new Set(doc.cells.flatMap((c) => (c.summary?.conditions || []).map((r) => r.name)))];
   const keep = pick.value;
   const base = baseline();
