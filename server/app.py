@@ -26,12 +26,14 @@ from demoshape.server.api.routes import (
     demonstrations,
     health,
     jobs,
+    labels,
     parquet_export,
     participants,
     runs,
     sessions,
     studies,
     sweeps,
+    withdrawals,
 )
 from demoshape.server.embedded_worker import EmbeddedWorker
 from demoshape.server.play.hub import Hub
@@ -120,6 +122,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         jobs,
         studies,
         participants,
+        labels,
+        withdrawals,
     ):
         app.include_router(module.router, prefix="/api", responses=errors.COMMON_RESPONSES, dependencies=[StrictQuery])
     app.include_router(play_router)
@@ -132,8 +136,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         app.add_middleware(
             CORSMiddleware,
             allow_origins=cors,
-            allow_methods=["GET", "POST", "DELETE"],
-            allow_headers=["Authorization", "Content-Type"],
+            allow_methods=["GET", "POST", "PUT", "DELETE"],
+            allow_headers=["Authorization", "Content-Type", "X-Demoshape-Actor"],
             max_age=600,
         )
     app.router.routes.append(_WebMount("/", StaticFiles(directory=WEB_DIR, html=True), name="web"))

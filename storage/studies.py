@@ -123,7 +123,14 @@ def admitted(db: Session, study: Study) -> int:
 
 
 def participant_by_panel(db: Session, study: Study, panel_id: str) -> Participant | None:
-    return db.scalar(select(Participant).where(Participant.study_id == study.id, Participant.panel_id == panel_id))
+    """The study's participant with this panel id; a withdrawn one is found by the hash that replaced the id."""
+    ids = (panel_id, withdrawn_panel_id(panel_id))
+    return db.scalar(select(Participant).where(Participant.study_id == study.id, Participant.panel_id.in_(ids)))
+
+
+def withdrawn_panel_id(panel_id: str) -> str:
+    """What a withdrawal keeps of a panel id: enough to refuse a second join, nothing that names the person."""
+    return f"withdrawn-{panel_hash(panel_id)}"
 
 
 def participant_by_token_hash(db: Session, study: Study, token_hash: str) -> Participant | None:
@@ -301,5 +308,9 @@ def mark_withdrawn(db: Session, player_ids: Sequence[int]) -> int:
     rows = list(db.scalars(select(Participant).where(Participant.player_id.in_(ids))))
     for p in rows:
         p.status = ParticipantStatus.WITHDRAWN
+        # The panel ids are personal data: only their hash stays (the row stays for the study's accounting).
+        p.panel_id = withdrawn_panel_id(p.panel_id)
+        p.panel_study_id = None
+        p.panel_session_id = None
     db.flush()
     return len(rows)

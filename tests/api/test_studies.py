@@ -166,9 +166,9 @@ def test_a_participant_plays_as_their_panel_id_and_completes_on_the_servers_coun
     assert (repeat.status_code, repeat.json()["error"]["code"]) == (409, "already_completed")
     no_more = client.post(f"/api/studies/{slug}/participants/me/session", headers=h)
     assert (no_more.status_code, no_more.json()["error"]["code"]) == (409, "already_completed")
-    demos = client.get(f"/api/demonstrations?study={slug}").json()
+    demos = client.get(f"/api/demonstrations?study={slug}", headers=AUTH).json()
     assert demos["total"] == stored and {d["player"] for d in demos["items"]} == {PID}
-    assert client.get("/api/demonstrations?study=other-study").json()["total"] == 0
+    assert client.get("/api/demonstrations?study=other-study", headers=AUTH).json()["total"] == 0
 
 
 def test_a_return_visit_resumes_the_same_participant_and_counts_nothing_twice(client: TestClient) -> None:
@@ -260,4 +260,19 @@ def test_the_journey_on_both_backends(database_url: str, tmp_path: Path) -> None
         assert join(client, slug).json()["error"]["code"] == "already_completed"
         assert join(client, slug, pid="other999").status_code == 201
         assert join(client, slug, pid="third999").json()["error"]["code"] == "study_full"
-        assert client.get(f"/api/demonstrations?study={slug}").json()["total"] >= 1
+        assert client.get(f"/api/demonstrations?study={slug}", headers=AUTH).json()["total"] >= 1
+
+
+def test_a_withdrawal_marks_the_participant_scrubs_the_panel_id_and_refuses_a_second_join(client: TestClient) -> None:
+    s = new_study(client)
+    slug = s["slug"]
+    me = join(client, slug, study="STUDY1", session="SESS1").json()
+    assert play(client, me["session"], successes=1) >= 1
+    r = client.post("/api/withdrawals", json={"session_id": me["session"]["session_id"]}, headers=AUTH)
+    assert r.status_code == 200, r.text
+    assert client.get(f"/api/demonstrations?study={slug}", headers=AUTH).json()["total"] == 0
+    table = client.get(f"/api/studies/{slug}/participants?reveal=true", headers=AUTH).json()
+    assert table["counts"]["withdrawn"] == 1
+    assert table["items"][0]["panel"] == "withdrawn-" + hashlib.sha256(PID.encode()).hexdigest()[:12]
+    again = join(client, slug)
+    assert (again.status_code, again.json()["error"]["code"]) == (409, "withdrawn")
