@@ -36,10 +36,14 @@ LAYERS = {
     "storage": _layer("demoshape.storage", "core", "numpy sqlalchemy alembic"),
     "presentation": _layer("demoshape.presentation", "core", "numpy plotly"),
     "protocol": _layer("demoshape.protocol", "", "orjson"),
+    # the Gymnasium environments of the two tasks, built on the domain's own physics and tables
+    "envs": _layer("demoshape.envs", "core", "numpy gymnasium"),
+    # dataset formats (Minari, npz, ...): they read storage, replay through envs and write files
+    "datasets": _layer("demoshape.datasets", "core storage envs", "numpy gymnasium minari"),
     "jobs": _layer("demoshape.server.jobs", "core storage", "numpy sqlalchemy distributed"),
     "server": _layer(
         "demoshape.server",
-        "core storage presentation protocol jobs",
+        "core storage presentation protocol jobs datasets",
         "numpy fastapi starlette pydantic pydantic_settings sqlalchemy orjson plotly",
     ),
     "tools": _layer(
@@ -47,7 +51,7 @@ LAYERS = {
         "core storage protocol jobs server",
         "numpy httpx websockets orjson tqdm numba sqlalchemy distributed uvloop",
     ),
-    "cli": _layer("demoshape.cli", "core storage presentation protocol jobs server tools", None),
+    "cli": _layer("demoshape.cli", "core storage presentation protocol jobs server tools envs datasets", None),
     "package": _layer("demoshape", "", ""),
 }
 """The allow-list matrix: the app (``server``) never imports ``tools`` or ``cli``; the domain imports no layer."""

@@ -282,3 +282,26 @@ def replay(seed: int, physics: Physics, flap_ticks: list[int], n_ticks: int | No
     if any(t >= game.state.t for t in flap_ticks):
         raise ValueError("flap ticks after the end of the game")
     return game
+
+
+def replay_from(seed: int, physics: Physics, start: BirdState, tube: int, flap_ticks: list[int], n_ticks: int) -> Game:
+    """Replay a stretch of a game that starts as tube ``tube - 1`` is passed, in state ``start``, up to ``n_ticks``.
+
+    A demonstration may be stored without the play before it (an export of the successful episodes only); the
+    stretch is then replayed from its first stored state with the same course (the game's seed) and the same
+    steps as :func:`replay`, so every later state is checked bit for bit. With ``tube == 0`` the game starts as
+    every game does (``start`` is not used). Unlike :func:`replay`, flaps after the game ended are ignored: the
+    caller compares the replay with what it was told and names the first difference.
+    """
+    game = Game(seed, physics)
+    if tube > 0:
+        game.state = start
+        game.tube = tube
+        game._current = game._new_episode()
+        game._record(start)
+    flaps = set(flap_ticks)
+    while not game.over and game.state.t < n_ticks:
+        game.tick(game.state.t in flaps)
+    if not game.over:
+        game.abandon()
+    return game

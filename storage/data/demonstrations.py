@@ -12,6 +12,7 @@ from sqlalchemy.orm import Session
 
 from demoshape.core.demos_format import Demonstration
 from demoshape.core.flappy import TRAJECTORY_FIELDS, Physics
+from demoshape.core.replay_check import check_replays
 from demoshape.storage.data.codec import arrays_of, episode_id, pack, split_episode_id
 from demoshape.storage.db import rows_changed
 from demoshape.storage.models import EndReason, EpisodeRecord, GameRecord, GameStatus, Player, utcnow
@@ -117,7 +118,12 @@ def existing_game_ids(db: Session, ids: Iterable[str]) -> list[str]:
 
 
 def import_demonstrations(db: Session, demos: Sequence[Demonstration]) -> int:
-    """Stores validated demonstrations as imported games (one per ``game_id``, one player per name)."""
+    """Stores validated demonstrations as imported games (one per ``game_id``, one player per name).
+
+    Every game is replayed from its seed, physics and inputs first (:func:`check_replays`): demonstrations that
+    are not what the physics produces raise :class:`NotReplayable` before anything is added to the session.
+    """
+    check_replays(demos)
     players: dict[str, int] = {}
     games: dict[str, GameRecord] = {}
     for d in demos:

@@ -16,6 +16,7 @@ from sqlalchemy.orm import Session
 
 from demoshape.core.demos_format import Demonstration, DemosFormatError, dumps, iter_lines, loads
 from demoshape.core.flappy import TRAJECTORY_FIELDS
+from demoshape.core.replay_check import NotReplayable
 from demoshape.server.api.deps import DbDep, Researcher, get_or_404
 from demoshape.server.api.routes.demonstration_models import (
     Deleted,
@@ -189,7 +190,8 @@ def export_npz(db: DbDep, f: FilterDep) -> Response:
 )
 async def import_jsonl(request: Request, db: DbDep) -> Imported:
     """Demonstrations JSON Lines in the body. The whole file is validated first: a bad line gets a 422 naming
-    the line and field, and nothing of the file is stored."""
+    the line and field, a game that does not replay from its seed, physics and inputs a 422 ``does_not_replay``
+    naming the game, episode, step and field; in either case nothing of the file is stored."""
     limit = request.app.state.settings.max_import_bytes
     size = int(request.headers.get("content-length") or 0)
     if size > limit:
@@ -217,7 +219,10 @@ def _import(db: Session, body: bytes) -> Imported:
     taken = data.existing_game_ids(db, {d.game_id for d in demos})
     if taken:
         raise ApiError(409, "conflict", f"games already stored: {sorted(taken)[:5]}", game_ids=sorted(taken))
-    n = data.import_demonstrations(db, demos)
+    try:
+        n = data.import_demonstrations(db, demos)
+    except NotReplayable as exc:
+        raise ApiError(422, "does_not_replay", str(exc), **exc.divergence.details()) from None
     return Imported(imported=n, games=len({d.game_id for d in demos}))
 
 

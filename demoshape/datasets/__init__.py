@@ -1,0 +1,1 @@
+"""Dataset formats of the demonstrations (Minari, npz, JSON Lines): export, and import that replays first."""
