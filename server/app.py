@@ -20,7 +20,7 @@ from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from demoshape.server import dashboard, errors, logsafe
 from demoshape.server.api.deps import StrictQuery
-from demoshape.server.api.routes import analyses, demonstrations, health, jobs, runs, sessions, sweeps
+from demoshape.server.api.routes import analyses, dataset_exports, demonstrations, health, jobs, runs, sessions, sweeps
 from demoshape.server.embedded_worker import EmbeddedWorker
 from demoshape.server.play.hub import Hub
 from demoshape.server.play.socket import router as play_router
@@ -96,7 +96,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     )
     app.state.settings = settings
     errors.install(app)
-    for module in (health, sessions, demonstrations, analyses, runs, sweeps, jobs):
+    for module in (health, sessions, dataset_exports, demonstrations, analyses, runs, sweeps, jobs):
         app.include_router(module.router, prefix="/api", responses=errors.COMMON_RESPONSES, dependencies=[StrictQuery])
     app.include_router(play_router)
     app.include_router(dashboard.api, responses=errors.COMMON_RESPONSES, dependencies=[StrictQuery])

@@ -38,8 +38,9 @@ LAYERS = {
     "protocol": _layer("demoshape.protocol", "", "orjson"),
     # the Gymnasium environments of the two tasks, built on the domain's own physics and tables
     "envs": _layer("demoshape.envs", "core", "numpy gymnasium"),
-    # dataset formats (Minari, npz, ...): they read storage, replay through envs and write files
-    "datasets": _layer("demoshape.datasets", "core storage envs", "numpy gymnasium minari"),
+    # dataset formats (Minari, npz, ...): they read storage (a session, hence sqlalchemy for its type), replay
+    # through envs and write files
+    "datasets": _layer("demoshape.datasets", "core storage envs", "numpy gymnasium minari sqlalchemy"),
     "jobs": _layer("demoshape.server.jobs", "core storage", "numpy sqlalchemy distributed"),
     "server": _layer(
         "demoshape.server",

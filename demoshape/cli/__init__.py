@@ -9,13 +9,13 @@ from __future__ import annotations
 import argparse
 import sys
 
-from demoshape.cli import server_commands, study_commands, sweep_commands, tool_commands
+from demoshape.cli import data_commands, server_commands, study_commands, sweep_commands, tool_commands
 
 
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="demoshape", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
-    for module in (study_commands, sweep_commands, server_commands, tool_commands):
+    for module in (study_commands, sweep_commands, server_commands, tool_commands, data_commands):
         module.add_commands(sub)
     return parser
 

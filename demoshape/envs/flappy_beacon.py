@@ -19,13 +19,14 @@ at 54,000 ticks (the server's ``max_game_ticks``). ``info``: ``tick``, ``tube`` 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Any, SupportsFloat
 
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from demoshape.core.agent_space import N_BEACONS, SIGNAL_BIAS
+from demoshape.core.agent_space import N_BEACONS, SIGNAL_BIAS, AgentSpace
 from demoshape.core.analysis import source_agent_space
 from demoshape.core.flappy import Game, Physics
 
@@ -111,3 +112,46 @@ class FlappyBeaconEnv(gym.Env[np.ndarray, np.int64]):
             return None
         dx, dy = self.game.counting_state()
         return f"t={self.game.state.t} tube={self.game.tube} y={self.game.state.y:.2f} dx={dx:.0f} dy={dy:.2f}\n"
+
+
+def rollout_of(game: Game, agent_space: AgentSpace) -> Rollout:
+    """What the env gives for a finished (or cut) game, computed at once from its states: the env's episode.
+
+    Stepping :class:`FlappyBeaconEnv` from ``reset(seed=game.seed)`` with these actions gives exactly these
+    observations, rewards and ends (the round-trip tests check it); this is only faster, for exports.
+    """
+    n = game.state.t
+    state = np.zeros((n + 1, 3))
+    for e in game.episodes:  # a passing state ends one stretch and starts the next: the env is in the next
+        state[np.asarray(e.t, dtype=np.int64)] = np.column_stack([e.dx, e.dy, e.v])
+    readings = agent_space.readings(state[:, :2])
+    actions = np.zeros(n, dtype=np.int64)
+    flaps = np.asarray([t for t in game.flap_ticks if t < n], dtype=np.int64)
+    actions[flaps] = 1
+    rewards = np.zeros(n)
+    for e in game.episodes:
+        if e.success:
+            rewards[e.t[-1] - 1] = 1.0
+    last = game.episodes[-1]
+    return Rollout(
+        observations=np.column_stack([state, readings]).astype(np.float64),
+        actions=actions,
+        rewards=rewards,
+        terminated=bool(last.complete and not last.success),
+    )
+
+
+@dataclass(frozen=True)
+class Rollout:
+    """One env episode as arrays: ``T + 1`` observations, ``T`` actions and rewards, and how it ended."""
+
+    observations: np.ndarray
+    actions: np.ndarray
+    rewards: np.ndarray
+    terminated: bool
+    """The bird crashed on the last step (else the episode was cut: ``truncated``)."""
+
+    @property
+    def steps(self) -> int:
+        """T, the number of actions."""
+        return len(self.actions)

@@ -2,12 +2,10 @@
 
 from __future__ import annotations
 
-import io
 from collections.abc import Iterator
 from datetime import datetime
 from typing import Annotated, Any
 
-import numpy as np
 from fastapi import APIRouter, Depends, Path, Query, Request, Response
 from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import StreamingResponse
@@ -15,8 +13,8 @@ from pydantic import BeforeValidator
 from sqlalchemy.orm import Session
 
 from demoshape.core.demos_format import Demonstration, DemosFormatError, dumps, iter_lines, loads
-from demoshape.core.flappy import TRAJECTORY_FIELDS
 from demoshape.core.replay_check import NotReplayable
+from demoshape.datasets.npz_format import to_npz
 from demoshape.server.api.deps import DbDep, Researcher, get_or_404
 from demoshape.server.api.routes.demonstration_models import (
     Deleted,
@@ -74,6 +72,12 @@ def _filter(
 FilterDep = Annotated[data.DemoFilter, Depends(_filter)]
 
 
+def refuse_empty(db: Session, f: data.DemoFilter) -> None:
+    """An export of nothing is a mistake in the filter: 404 ``no_demonstrations`` rather than an empty file."""
+    if data.count_demonstrations(db, f) == 0:
+        raise ApiError(404, "no_demonstrations", "the filter matches no demonstration: nothing to export")
+
+
 def _summary(e: EpisodeRecord, g: GameRecord, player: str) -> dict[str, Any]:
     return {
         "episode_id": data.episode_id(g.id, e.index),
@@ -118,10 +122,12 @@ def list_demonstrations(
 @router.get(
     "/demonstrations/export.jsonl",
     response_class=StreamingResponse,
-    responses={200: {"content": {"application/x-ndjson": {}}, "description": "JSON Lines"}, **responses(422)},
+    responses={200: {"content": {"application/x-ndjson": {}}, "description": "JSON Lines"}, **responses(404, 422)},
 )
-def export_jsonl(request: Request, f: FilterDep) -> StreamingResponse:
-    """The matching episodes in the demonstrations JSON Lines format (``docs/formats.md``)."""
+def export_jsonl(request: Request, db: DbDep, f: FilterDep) -> StreamingResponse:
+    """The matching episodes in the demonstrations JSON Lines format (``docs/formats.md``); a filter that
+    matches nothing gets a 404 ``no_demonstrations``."""
+    refuse_empty(db, f)
     sessions = request.app.state.sessions
 
     def lines() -> Iterator[bytes]:
@@ -145,30 +151,15 @@ def export_jsonl(request: Request, f: FilterDep) -> StreamingResponse:
 @router.get(
     "/demonstrations/export.npz",
     response_class=Response,
-    responses={200: {"content": {"application/octet-stream": {}}, "description": "NumPy .npz"}, **responses(422)},
+    responses={200: {"content": {"application/octet-stream": {}}, "description": "NumPy .npz"}, **responses(404, 422)},
 )
 def export_npz(db: DbDep, f: FilterDep) -> Response:
-    """The matching episodes as one NumPy ``.npz``: concatenated per-tick arrays and per-episode columns."""
-    demos = list(data.iter_demonstrations(db, f))
-    offsets = np.zeros(len(demos) + 1, dtype=np.int64)
-    offsets[1:] = np.cumsum([d.length for d in demos])
-    arrays: dict[str, Any] = {"offsets": offsets}  # savez_compressed(**arrays) is typed for its keyword flags
-    for name in TRAJECTORY_FIELDS:
-        dtype = np.int64 if name in data.INT_FIELDS else np.float64
-        parts = [d.arrays[name] for d in demos]
-        arrays[name] = np.concatenate(parts).astype(dtype) if parts else np.zeros(0, dtype=dtype)
-    arrays["episode_id"] = np.array([d.episode_id for d in demos], dtype=str)
-    arrays["game_id"] = np.array([d.game_id for d in demos], dtype=str)
-    arrays["player"] = np.array([d.player for d in demos], dtype=str)
-    arrays["source"] = np.array([d.source for d in demos], dtype=str)
-    arrays["success"] = np.array([d.success for d in demos], dtype=bool)
-    arrays["complete"] = np.array([d.complete for d in demos], dtype=bool)
-    arrays["episode_index"] = np.array([d.episode_index for d in demos], dtype=np.int64)
-    arrays["seed"] = np.array([d.seed for d in demos], dtype=np.int64)
-    buf = io.BytesIO()
-    np.savez_compressed(buf, **arrays)
+    """The matching episodes as one NumPy ``.npz``: concatenated per-tick arrays and per-episode columns
+    (``physics`` as JSON text among them, so that ``demoshape import --format npz`` can replay each game)."""
+    refuse_empty(db, f)
+    body = to_npz(list(data.iter_demonstrations(db, f)))
     return Response(
-        buf.getvalue(),
+        body,
         media_type="application/octet-stream",
         headers={"Content-Disposition": 'attachment; filename="demonstrations.npz"'},
     )
