@@ -103,7 +103,7 @@ def test_the_api_import_refuses_a_physics_breaking_trajectory_whole(tmp_path: Pa
         assert (body["game_id"], body["episode_index"], body["step"], body["field"]) == ("game-bob", 2, 0, "v")
         assert c.get("/api/demonstrations").json()["total"] == 0  # not even ann's game
         assert c.get("/api/demonstrations/export.jsonl").status_code == 404
-        r = c.get("/api/demonstrations/export.minari")
+        r = c.get("/api/demonstrations/export.minari", headers=AUTH)
         assert (r.status_code, r.json()["error"]["code"]) == (404, "no_demonstrations")
 
 
@@ -112,10 +112,12 @@ def test_the_minari_download_is_a_dataset_that_loads(tmp_path: Path, monkeypatch
     record_game(sessions, "game-ann", play(51, 52, max_ticks=3000), "ann", "human")
     record_game(sessions, "game-bob", play(53, 54, max_ticks=3000), "bob", "bot")
     with open_client(tmp_path) as c:
-        r = c.get("/api/demonstrations/export.minari", params={"player": "bob"})
+        assert c.get("/api/demonstrations/export.minari").status_code == 401
+        r = c.get("/api/demonstrations/export.minari", params={"player": "bob"}, headers=AUTH)
         assert r.status_code == 200, r.text
         assert r.headers["content-type"] == "application/zip"
-        assert c.get("/api/demonstrations/export.minari", params={"dataset_id": "../x"}).status_code == 422
+        bad = c.get("/api/demonstrations/export.minari", params={"dataset_id": "../x"}, headers=AUTH)
+        assert bad.status_code == 422
     root = tmp_path / "datasets"
     zipfile.ZipFile(io.BytesIO(r.content)).extractall(root)
     monkeypatch.setenv("MINARI_DATASETS_PATH", str(root))
@@ -130,11 +132,11 @@ import sys
 sys.modules["minari"] = None  # as if the gym extra were not installed: importing it raises ImportError
 sys.path.insert(0, {str(Path(__file__).resolve().parents[2])!r})
 from demoshape.core.demonstrator import play
-from tests.api.conftest import open_client
+from tests.api.conftest import AUTH, open_client
 from tests.support.recorded import record_game, sqlite_sessions
 record_game(sqlite_sessions({str(tmp_path / "demoshape.sqlite3")!r}), "g", play(51, 52, max_ticks=600))
 with open_client(__import__("pathlib").Path({str(tmp_path)!r})) as c:
-    r = c.get("/api/demonstrations/export.minari")
+    r = c.get("/api/demonstrations/export.minari", headers=AUTH)
     print(r.status_code, r.json()["error"]["code"])
 """
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)

@@ -16,7 +16,7 @@ from fastapi.responses import FileResponse
 from sqlalchemy.orm import Session
 from starlette.background import BackgroundTask
 
-from demoshape.server.api.deps import DbDep
+from demoshape.server.api.deps import DbDep, Researcher
 from demoshape.server.api.routes.demonstrations import FilterDep, refuse_empty
 from demoshape.server.errors import ApiError, responses
 from demoshape.storage import data
@@ -36,9 +36,10 @@ DATASET_ID = Annotated[
 @router.get(
     "/demonstrations/export.minari",
     response_class=FileResponse,
+    dependencies=[Researcher],
     responses={
         200: {"content": {"application/zip": {}}, "description": "a Minari dataset folder, zipped"},
-        **responses(404, 409, 422, 501),
+        **responses(401, 403, 404, 409, 422, 501),
     },
 )
 async def export_minari(
@@ -47,7 +48,8 @@ async def export_minari(
     """The games of the matching demonstrations as a Minari dataset of ``demoshape/FlappyBeacon-v0`` episodes
     (docs/gymnasium-minari.md), zipped: unzip into ``MINARI_DATASETS_PATH`` and ``minari.load_dataset(dataset_id)``.
     404 ``no_demonstrations`` when the filter matches nothing, 409 ``not_exportable`` for a game that cannot be
-    one environment episode (stored in part, other physics), 501 ``extra_missing`` without the ``gym`` extra."""
+    one environment episode (stored in part, other physics), 501 ``extra_missing`` without the ``gym`` extra.
+    Researcher only: a dataset holds every player's play, and building one replays every game."""
     refuse_empty(db, f)
     return await run_in_threadpool(_export, db, f, dataset_id)
 
