@@ -97,7 +97,7 @@ def main() -> None:
             "episodes_per_s": round(episodes / seconds, 1),
             "mb": round(size(target) / 1e6, 2),
         }
-    for name, r in results.items():
+    for r in results.values():
         r["time_vs_jsonl"] = round(r["seconds"] / results["jsonl"]["seconds"], 2)
     out["formats"] = results
     out["sqlite_mb"] = round(size(work / "bench.sqlite3") / 1e6, 2)
