@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from demoshape.core.demos_format import Demonstration
-from demoshape.core.flappy import TRAJECTORY_FIELDS, BirdState, Course, Episode, collides, replay_from
+from demoshape.core.flappy import TRAJECTORY_FIELDS, BirdState, Course, Episode, Game, collides, replay_from
 
 
 @dataclass(frozen=True)
@@ -120,8 +120,16 @@ def _check_run(game_id: str, run: list[Demonstration]) -> Divergence | None:
         flaps |= {int(t) for t in d.arrays["t"][d.arrays["flap"] == 1]}
     end = int(run[-1].arrays["t"][-1])
     game = replay_from(head.seed, physics, start, k, sorted(flaps), end)
+    return compare_with_replay(game_id, run, game)
+
+
+def compare_with_replay(game_id: str, stored: Sequence[Demonstration], game: Game) -> Divergence | None:
+    """The first difference between a game's stored stretches and a replay of it made by the caller.
+
+    An export replays each game once, for its observations and for this check.
+    """
     replayed = {e.index: e for e in game.episodes}
-    for d in run:
+    for d in sorted(stored, key=lambda d: d.episode_index):
         r = replayed.get(d.episode_index)
         if r is None:
             return Divergence(game_id, d.episode_index, None, "episode_index", d.episode_index, "no such episode")

@@ -13,7 +13,7 @@ from __future__ import annotations
 import copy
 import json
 import shutil
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -29,8 +29,8 @@ from sqlalchemy.orm import Session
 
 from demoshape.core.analysis import source_agent_space
 from demoshape.core.demos_format import Demonstration, from_episode
-from demoshape.core.flappy import Game, Physics, replay
-from demoshape.core.replay_check import first_divergence
+from demoshape.core.flappy import Game, Physics, replay_from, start_state
+from demoshape.core.replay_check import compare_with_replay
 from demoshape.envs import FLAPPY_BEACON_ID
 from demoshape.envs.flappy_beacon import OBSERVATION_FIELDS, FlappyBeaconEnv, Rollout, rollout_of
 from demoshape.storage import data
@@ -99,8 +99,8 @@ def _load(db: Session, game_id: str, selected: set[int]) -> _Game:
             game_id=game_id,
         )
     physics = Physics.from_dict(g.physics)
-    replayed = replay(g.seed, physics, list(g.flap_ticks), n_ticks=g.n_ticks)
-    verified = first_divergence(stored) is None
+    replayed = replay_from(g.seed, physics, start_state(physics), 0, list(g.flap_ticks), g.n_ticks)
+    verified = compare_with_replay(g.id, stored, replayed) is None
     return _Game(g.id, g.player.name, g.source, g.status, g.seed, physics, replayed, stored, selected, verified)
 
 
@@ -299,7 +299,7 @@ def _episode_demonstrations(
     if actions.ndim != 1 or not np.isin(actions, (0, 1)).all():
         raise _refuse(i, game_id, None, "actions", "actions other than 0 and 1", "0 or 1 per step")
     flaps = [int(t) for t in np.flatnonzero(actions == 1)]
-    game = replay_game(seed, physics, flaps, len(actions))
+    game = replay_from(seed, physics, start_state(physics), 0, flaps, len(actions))  # never raises
     rollout = rollout_of(game, agent_space)
     observations = np.asarray(episode.observations)
     if observations.shape != rollout.observations.shape:
@@ -333,17 +333,6 @@ def _episode_demonstrations(
                 raise _refuse(i, game_id, None, f"{name}[{k}]", value, theirs)
         out.append(from_episode(e, seed, physics, game_id, player, source))
     return out
-
-
-def replay_game(seed: int, physics: Physics, flaps: Sequence[int], steps: int) -> Game:
-    """The game a Minari episode's actions play from its seed, cut after ``steps`` ticks (never raises)."""
-    env = Game(seed, physics)
-    wanted = set(flaps)
-    while not env.over and env.state.t < steps:
-        env.tick(env.state.t in wanted)
-    if not env.over:
-        env.abandon()
-    return env
 
 
 def zip_dataset(root: Path, out: Path) -> Path:
