@@ -129,7 +129,7 @@ def test_the_minari_download_is_a_dataset_that_loads(tmp_path: Path, monkeypatch
 def test_without_the_gym_extra_the_download_is_a_documented_501(tmp_path: Path) -> None:
     code = f"""
 import sys
-sys.modules["minari"] = None  # as if the gym extra were not installed: importing it raises ImportError
+sys.modules["minari"] = sys.modules["gymnasium"] = None  # as without the gym extra: importing raises ImportError
 sys.path.insert(0, {str(Path(__file__).resolve().parents[2])!r})
 from demoshape.core.demonstrator import play
 from tests.api.conftest import AUTH, open_client
