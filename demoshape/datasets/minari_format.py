@@ -11,6 +11,7 @@ dataset holds games of one physics. Layout and metadata: docs/gymnasium-minari.m
 from __future__ import annotations
 
 import copy
+import functools
 import json
 import shutil
 from collections.abc import Iterator
@@ -130,6 +131,7 @@ def env_spec(physics: Physics, beacon_seed: int = 0) -> gym.envs.registration.En
     return spec
 
 
+@functools.lru_cache(maxsize=16)
 def reference_scores(physics: Physics, beacon_seed: int = 0) -> tuple[float, float]:
     """``ref_min_score``: the mean return (tubes passed) of a policy flapping at random with p = 1/2 over seeds
     0..99; ``ref_max_score``: the tubes whose right edge lies within the episode cap, what a perfect player passes."""

@@ -103,17 +103,22 @@ def test_a_rollout_of_a_stored_games_seed_and_flaps_gives_its_stored_states(tmp_
         stored = [data.arrays_of(e) for e in g.episodes]
         successes = sum(e.success for e in g.episodes)
     # the state at each tick: the passing state ends one stretch and starts the next; the env is in the next
-    want: dict[int, tuple[float, float, float]] = {}
+    want: dict[int, tuple[float, ...]] = {}
     for e in stored:
-        for t, dx, dy, v in zip(e["t"], e["dx"], e["dy"], e["v"], strict=True):
-            want[int(t)] = (dx, dy, v)
+        for t, x, y, dx, dy, v in zip(e["t"], e["x"], e["y"], e["dx"], e["dy"], e["v"], strict=True):
+            want[int(t)] = (x, y, dx, dy, v)
     env = FlappyBeaconEnv()
+
+    def seen(obs: np.ndarray) -> tuple[float, ...]:
+        assert env.game is not None
+        return (env.game.state.x, env.game.state.y, *obs[:3])
+
     obs, _ = env.reset(seed=seed)
-    got = {0: tuple(obs[:3])}
+    got = {0: seen(obs)}
     total, terminated = 0.0, False
     for t in range(n_ticks):
         obs, reward, terminated, _, _ = env.step(int(t in flaps))
-        got[t + 1] = tuple(obs[:3])
+        got[t + 1] = seen(obs)
         total += float(reward)
     assert got == want  # exactly: the same floating-point steps
     assert total == successes
