@@ -14,13 +14,24 @@ from pathlib import Path
 from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
 from fastapi.responses import JSONResponse
+from fastapi.routing import APIRoute
 from fastapi.staticfiles import StaticFiles
 from starlette.routing import Match, Mount
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from demoshape.server import dashboard, errors, logsafe
 from demoshape.server.api.deps import StrictQuery
-from demoshape.server.api.routes import analyses, dataset_exports, demonstrations, health, jobs, runs, sessions, sweeps
+from demoshape.server.api.routes import (
+    analyses,
+    dataset_exports,
+    demonstrations,
+    health,
+    jobs,
+    parquet_export,
+    runs,
+    sessions,
+    sweeps,
+)
 from demoshape.server.embedded_worker import EmbeddedWorker
 from demoshape.server.play.hub import Hub
 from demoshape.server.play.socket import router as play_router
@@ -93,10 +104,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         version="0.1.0",
         lifespan=lifespan,
         description="Records Flappy Bird demonstrations over WebSockets (docs/protocol.md) and serves them over REST.",
+        generate_unique_id_function=operation_id,
     )
     app.state.settings = settings
     errors.install(app)
-    for module in (health, sessions, dataset_exports, demonstrations, analyses, runs, sweeps, jobs):
+    for module in (health, sessions, parquet_export, dataset_exports, demonstrations, analyses, runs, sweeps, jobs):
         app.include_router(module.router, prefix="/api", responses=errors.COMMON_RESPONSES, dependencies=[StrictQuery])
     app.include_router(play_router)
     app.include_router(dashboard.api, responses=errors.COMMON_RESPONSES, dependencies=[StrictQuery])
@@ -113,6 +125,12 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         )
     app.router.routes.append(_WebMount("/", StaticFiles(directory=WEB_DIR, html=True), name="web"))
     return app
+
+
+def operation_id(route: APIRoute) -> str:
+    """``{tag}-{function}``, e.g. ``jobs-submit_run``: stable names for generated clients (the default spells out
+    the path and method, so moving a route would rename its client function). Every router of the API has a tag."""
+    return f"{route.tags[0]}-{route.name}" if route.tags else route.name
 
 
 class _WebMount(Mount):

@@ -38,9 +38,10 @@ LAYERS = {
     "protocol": _layer("demoshape.protocol", "", "orjson"),
     # the Gymnasium environments of the two tasks, built on the domain's own physics and tables
     "envs": _layer("demoshape.envs", "core", "numpy gymnasium"),
-    # dataset formats (Minari, npz, ...): they read storage (a session, hence sqlalchemy for its type), replay
-    # through envs and write files
-    "datasets": _layer("demoshape.datasets", "core storage envs", "numpy gymnasium minari sqlalchemy"),
+    # datasets: demoshape's episodes in other tools' formats (Parquet, Minari, npz): they read storage (a session,
+    # hence sqlalchemy for its type) and replay through envs; pyarrow, gymnasium and minari are extras, which the
+    # server imports only when asked for such a download.
+    "datasets": _layer("demoshape.datasets", "core storage envs", "numpy pyarrow gymnasium minari sqlalchemy"),
     "jobs": _layer("demoshape.server.jobs", "core storage", "numpy sqlalchemy distributed"),
     "server": _layer(
         "demoshape.server",

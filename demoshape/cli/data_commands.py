@@ -17,6 +17,7 @@ from datetime import datetime
 from pathlib import Path
 from typing import Any
 
+from demoshape.cli.parquet_command import add_parquet_options
 from demoshape.cli.server_commands import add_database_options, settings_from
 
 USAGE_ERROR = 2
@@ -32,8 +33,8 @@ class Format:
 
     export: Callable[[Any, Any, Path, argparse.Namespace], str]
     """(db session, DemoFilter, out path, args) -> a one-line summary; raises CommandError."""
-    read: Callable[[Path], list[Any]]
-    """path -> demonstrations, before the replay check; raises CommandError."""
+    read: Callable[[Path], list[Any]] | None
+    """path -> demonstrations, before the replay check; raises CommandError (None: export only)."""
     help: str
 
 
@@ -109,12 +110,22 @@ def _read_minari(path: Path) -> list[Any]:
     return demos
 
 
+def _export_parquet(db: Any, f: Any, out: Path, args: argparse.Namespace) -> str:
+    from demoshape.cli.parquet_command import ParquetExportRefused, registry_export
+
+    try:
+        return registry_export(db, f, out, args)
+    except ParquetExportRefused as exc:
+        raise CommandError(str(exc)) from None
+
+
 FORMATS: dict[str, Format] = {
     "jsonl": Format(_export_jsonl, _read_jsonl, "demonstrations JSON Lines (docs/formats.md); OUT is a file"),
     "npz": Format(_export_npz, _read_npz, "one NumPy .npz (docs/formats.md); OUT is a file"),
     "minari": Format(
         _export_minari, _read_minari, "a Minari dataset of FlappyBeacon-v0 games; OUT is a datasets folder"
     ),
+    "parquet": Format(_export_parquet, None, "a LeRobot-v3-style Parquet folder (docs/formats.md); export only"),
 }
 """The formats by name; each knows how to export and how to read (importing always replays first)."""
 
@@ -150,11 +161,12 @@ def add_commands(sub: argparse._SubParsersAction[Any]) -> None:
     p.add_argument("--game-id")
     p.add_argument("--dataset-id", default="demoshape/FlappyBeacon/demonstrations-v0", help="minari: its id")
     p.add_argument("--description", help="minari: the dataset's description")
+    add_parquet_options(p)
     p.set_defaults(run=_export)
 
     p = sub.add_parser("import", help="store demonstrations from a file, each game replayed first (all or nothing)")
     p.add_argument("path", type=Path, help="file (jsonl, npz) or dataset folder (minari)")
-    p.add_argument("--format", required=True, help=f"one of {', '.join(FORMATS)}")
+    p.add_argument("--format", required=True, help=f"one of {', '.join(n for n, f in FORMATS.items() if f.read)}")
     add_database_options(p)
     p.set_defaults(run=_import)
 
@@ -216,6 +228,8 @@ def _import(args: argparse.Namespace) -> int:
 
     try:
         fmt = _format(args.format)
+        if fmt.read is None:
+            raise CommandError(f"the {args.format} format is export only; import jsonl, npz or minari")
         if not args.path.exists():
             raise CommandError(f"{args.path}: no such file or folder")
         demos = fmt.read(args.path)

@@ -1,1 +1,1 @@
-"""Dataset formats of the demonstrations (Minari, npz, JSON Lines): export, and import that replays first."""
+"""Datasets in the formats of other tools (Parquet, Minari, ...), written from and read into storage."""

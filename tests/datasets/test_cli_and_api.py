@@ -89,7 +89,7 @@ def test_exports_of_nothing_and_unknown_formats_exit_2(tmp_path: Path, capsys: p
         assert main(["export", "--format", fmt, "--out", str(tmp_path / "x"), "--database", url]) == 2
         assert "the filter matches no demonstration" in capsys.readouterr().err
     assert main(["export", "--format", "csv", "--out", str(tmp_path / "x"), "--database", url]) == 2
-    assert "unknown format 'csv'; expected one of jsonl, npz, minari" in capsys.readouterr().err
+    assert "unknown format 'csv'; expected one of jsonl, npz, minari, parquet" in capsys.readouterr().err
     assert main(["import", "--format", "npz", str(tmp_path / "nothing.npz"), "--database", url]) == 2
     assert "no such file" in capsys.readouterr().err
 
