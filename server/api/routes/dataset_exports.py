@@ -38,7 +38,10 @@ DATASET_ID = Annotated[
     response_class=FileResponse,
     dependencies=[Researcher],
     responses={
-        200: {"content": {"application/zip": {}}, "description": "a Minari dataset folder, zipped"},
+        200: {
+            "content": {"application/zip": {"schema": {"type": "string", "format": "binary"}}},
+            "description": "a Minari dataset folder, zipped",
+        },
         **responses(401, 403, 404, 409, 422, 501),
     },
 )
