@@ -10,7 +10,12 @@ from .analysis_list_item_summary_type_0 import AnalysisListItemSummaryType0
 from .analysis_out import AnalysisOut
 from .analysis_out_params import AnalysisOutParams
 from .analysis_out_result_type_0 import AnalysisOutResultType0
+from .completion_rule import CompletionRule
+from .completion_rule_combine import CompletionRuleCombine
 from .condition_summary import ConditionSummary
+from .consent_in import ConsentIn
+from .consent_out import ConsentOut
+from .consent_versions import ConsentVersions
 from .dashboard_compare_what import DashboardCompareWhat
 from .dashboard_counts_source_type_0 import DashboardCountsSourceType0
 from .dashboard_run_curves_what import DashboardRunCurvesWhat
@@ -42,17 +47,30 @@ from .game_out_physics import GameOutPhysics
 from .game_out_source import GameOutSource
 from .health_out import HealthOut
 from .imported import Imported
+from .inactivity import Inactivity
 from .job_kind import JobKind
 from .job_list import JobList
 from .job_out import JobOut
 from .job_out_links import JobOutLinks
 from .job_out_result import JobOutResult
 from .job_status import JobStatus
+from .join_in import JoinIn
+from .joined import Joined
 from .maze_brief import MazeBrief
 from .mazes_out import MazesOut
+from .outcome import Outcome
+from .outcome_out import OutcomeOut
+from .panel_ids import PanelIds
+from .panel_params import PanelParams
+from .participant_out import ParticipantOut
+from .participant_row import ParticipantRow
+from .participant_table import ParticipantTable
+from .participant_table_counts import ParticipantTableCounts
+from .play_session_out import PlaySessionOut
 from .player_count import PlayerCount
 from .player_count_source import PlayerCountSource
 from .players_out import PlayersOut
+from .progress_out import ProgressOut
 from .radius_summary import RadiusSummary
 from .results_document import ResultsDocument
 from .results_document_analyses_item import ResultsDocumentAnalysesItem
@@ -62,6 +80,7 @@ from .results_document_demonstrations import ResultsDocumentDemonstrations
 from .results_document_maze import ResultsDocumentMaze
 from .results_document_scorecard_type_0 import ResultsDocumentScorecardType0
 from .results_document_timing import ResultsDocumentTiming
+from .rule_out import RuleOut
 from .run_in import RunIn
 from .run_in_conditions_item import RunInConditionsItem
 from .run_in_count_target import RunInCountTarget
@@ -83,6 +102,15 @@ from .shipped_maze import ShippedMaze
 from .source_counts import SourceCounts
 from .stats_out import StatsOut
 from .stats_out_by_source import StatsOutBySource
+from .study_in import StudyIn
+from .study_list import StudyList
+from .study_out import StudyOut
+from .study_out_inactivity import StudyOutInactivity
+from .study_out_panel_params import StudyOutPanelParams
+from .study_out_participants import StudyOutParticipants
+from .study_patch import StudyPatch
+from .study_public import StudyPublic
+from .study_public_panel_params import StudyPublicPanelParams
 from .sweep_cell_out import SweepCellOut
 from .sweep_cell_out_links import SweepCellOutLinks
 from .sweep_cell_out_settings import SweepCellOutSettings
@@ -107,7 +135,12 @@ __all__ = (
     "AnalysisOut",
     "AnalysisOutParams",
     "AnalysisOutResultType0",
+    "CompletionRule",
+    "CompletionRuleCombine",
     "ConditionSummary",
+    "ConsentIn",
+    "ConsentOut",
+    "ConsentVersions",
     "DashboardCompareWhat",
     "DashboardCountsSourceType0",
     "DashboardRunCurvesWhat",
@@ -139,17 +172,30 @@ __all__ = (
     "GameOutSource",
     "HealthOut",
     "Imported",
+    "Inactivity",
     "JobKind",
     "JobList",
     "JobOut",
     "JobOutLinks",
     "JobOutResult",
     "JobStatus",
+    "Joined",
+    "JoinIn",
     "MazeBrief",
     "MazesOut",
+    "Outcome",
+    "OutcomeOut",
+    "PanelIds",
+    "PanelParams",
+    "ParticipantOut",
+    "ParticipantRow",
+    "ParticipantTable",
+    "ParticipantTableCounts",
     "PlayerCount",
     "PlayerCountSource",
     "PlayersOut",
+    "PlaySessionOut",
+    "ProgressOut",
     "RadiusSummary",
     "ResultsDocument",
     "ResultsDocumentAnalysesItem",
@@ -159,6 +205,7 @@ __all__ = (
     "ResultsDocumentMaze",
     "ResultsDocumentScorecardType0",
     "ResultsDocumentTiming",
+    "RuleOut",
     "RunIn",
     "RunInConditionsItem",
     "RunInCountTarget",
@@ -180,6 +227,15 @@ __all__ = (
     "SourceCounts",
     "StatsOut",
     "StatsOutBySource",
+    "StudyIn",
+    "StudyList",
+    "StudyOut",
+    "StudyOutInactivity",
+    "StudyOutPanelParams",
+    "StudyOutParticipants",
+    "StudyPatch",
+    "StudyPublic",
+    "StudyPublicPanelParams",
     "SweepCellOut",
     "SweepCellOutLinks",
     "SweepCellOutSettings",

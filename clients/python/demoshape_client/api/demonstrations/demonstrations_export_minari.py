@@ -28,6 +28,7 @@ def _get_kwargs(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
 
 ) -> dict[str, Any]:
     
@@ -92,6 +93,13 @@ def _get_kwargs(
     else:
         json_game_id = game_id
     params["game_id"] = json_game_id
+
+    json_study: None | str | Unset
+    if isinstance(study, Unset):
+        json_study = UNSET
+    else:
+        json_study = study
+    params["study"] = json_study
 
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
@@ -200,6 +208,7 @@ def sync_detailed(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
 
 ) -> Response[ErrorOut | File]:
     """ Export Minari
@@ -224,6 +233,7 @@ def sync_detailed(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -243,6 +253,7 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
 
     )
 
@@ -263,6 +274,7 @@ def sync(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
 
 ) -> ErrorOut | File | None:
     """ Export Minari
@@ -287,6 +299,7 @@ def sync(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -307,6 +320,7 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
 
     ).parsed
 
@@ -321,6 +335,7 @@ async def asyncio_detailed(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
 
 ) -> Response[ErrorOut | File]:
     """ Export Minari
@@ -345,6 +360,7 @@ async def asyncio_detailed(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -364,6 +380,7 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
 
     )
 
@@ -384,6 +401,7 @@ async def asyncio(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
 
 ) -> ErrorOut | File | None:
     """ Export Minari
@@ -408,6 +426,7 @@ async def asyncio(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -428,5 +447,6 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
 
     )).parsed

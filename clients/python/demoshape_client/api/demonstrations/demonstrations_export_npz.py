@@ -27,6 +27,7 @@ def _get_kwargs(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
 
 ) -> dict[str, Any]:
     
@@ -89,6 +90,13 @@ def _get_kwargs(
     else:
         json_game_id = game_id
     params["game_id"] = json_game_id
+
+    json_study: None | str | Unset
+    if isinstance(study, Unset):
+        json_study = UNSET
+    else:
+        json_study = study
+    params["study"] = json_study
 
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
@@ -168,6 +176,7 @@ def sync_detailed(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
 
 ) -> Response[ErrorOut | File]:
     """ Export Npz
@@ -184,6 +193,7 @@ def sync_detailed(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -202,6 +212,7 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
 
     )
 
@@ -221,6 +232,7 @@ def sync(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
 
 ) -> ErrorOut | File | None:
     """ Export Npz
@@ -237,6 +249,7 @@ def sync(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -256,6 +269,7 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
 
     ).parsed
 
@@ -269,6 +283,7 @@ async def asyncio_detailed(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
 
 ) -> Response[ErrorOut | File]:
     """ Export Npz
@@ -285,6 +300,7 @@ async def asyncio_detailed(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -303,6 +319,7 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
 
     )
 
@@ -322,6 +339,7 @@ async def asyncio(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
 
 ) -> ErrorOut | File | None:
     """ Export Npz
@@ -338,6 +356,7 @@ async def asyncio(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -357,5 +376,6 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
 
     )).parsed

@@ -27,6 +27,7 @@ def _get_kwargs(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
 
 ) -> dict[str, Any]:
     
@@ -89,6 +90,13 @@ def _get_kwargs(
     else:
         json_game_id = game_id
     params["game_id"] = json_game_id
+
+    json_study: None | str | Unset
+    if isinstance(study, Unset):
+        json_study = UNSET
+    else:
+        json_study = study
+    params["study"] = json_study
 
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
@@ -189,6 +197,7 @@ def sync_detailed(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
 
 ) -> Response[ErrorOut | File]:
     """ Export Parquet
@@ -207,6 +216,7 @@ def sync_detailed(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -225,6 +235,7 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
 
     )
 
@@ -244,6 +255,7 @@ def sync(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
 
 ) -> ErrorOut | File | None:
     """ Export Parquet
@@ -262,6 +274,7 @@ def sync(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -281,6 +294,7 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
 
     ).parsed
 
@@ -294,6 +308,7 @@ async def asyncio_detailed(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
 
 ) -> Response[ErrorOut | File]:
     """ Export Parquet
@@ -312,6 +327,7 @@ async def asyncio_detailed(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -330,6 +346,7 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
 
     )
 
@@ -349,6 +366,7 @@ async def asyncio(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
 
 ) -> ErrorOut | File | None:
     """ Export Parquet
@@ -367,6 +385,7 @@ async def asyncio(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -386,5 +405,6 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
 
     )).parsed

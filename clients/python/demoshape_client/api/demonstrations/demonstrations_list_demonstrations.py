@@ -28,6 +28,7 @@ def _get_kwargs(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
 
 ) -> dict[str, Any]:
     
@@ -94,6 +95,13 @@ def _get_kwargs(
     else:
         json_game_id = game_id
     params["game_id"] = json_game_id
+
+    json_study: None | str | Unset
+    if isinstance(study, Unset):
+        json_study = UNSET
+    else:
+        json_study = study
+    params["study"] = json_study
 
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
@@ -166,6 +174,7 @@ def sync_detailed(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
 
 ) -> Response[DemonstrationPage | ErrorOut]:
     """ List Demonstrations
@@ -182,6 +191,7 @@ def sync_detailed(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -202,6 +212,7 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
 
     )
 
@@ -223,6 +234,7 @@ def sync(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
 
 ) -> DemonstrationPage | ErrorOut | None:
     """ List Demonstrations
@@ -239,6 +251,7 @@ def sync(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -260,6 +273,7 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
 
     ).parsed
 
@@ -275,6 +289,7 @@ async def asyncio_detailed(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
 
 ) -> Response[DemonstrationPage | ErrorOut]:
     """ List Demonstrations
@@ -291,6 +306,7 @@ async def asyncio_detailed(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -311,6 +327,7 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
 
     )
 
@@ -332,6 +349,7 @@ async def asyncio(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
 
 ) -> DemonstrationPage | ErrorOut | None:
     """ List Demonstrations
@@ -348,6 +366,7 @@ async def asyncio(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -369,5 +388,6 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
 
     )).parsed
