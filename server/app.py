@@ -23,6 +23,7 @@ from demoshape.server import dashboard, errors, logsafe
 from demoshape.server.api.deps import StrictQuery
 from demoshape.server.api.routes import (
     analyses,
+    dataset_exports,
     demonstrations,
     health,
     jobs,
@@ -115,6 +116,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         health,
         sessions,
         parquet_export,
+        dataset_exports,
         demonstrations,
         analyses,
         runs,

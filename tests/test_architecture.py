@@ -34,11 +34,14 @@ def _layer(prefix: str, layers: str, third: str | None) -> Layer:
 LAYERS = {
     "core": _layer("demoshape.core", "", "numpy scipy numba"),
     "storage": _layer("demoshape.storage", "core", "numpy sqlalchemy alembic"),
-    # datasets: demoshape's episodes in other tools' formats; pyarrow for Parquet (an extra: the server imports the
-    # writer only when asked for a Parquet export).
-    "datasets": _layer("demoshape.datasets", "core storage", "numpy pyarrow"),
     "presentation": _layer("demoshape.presentation", "core", "numpy plotly"),
     "protocol": _layer("demoshape.protocol", "", "orjson"),
+    # the Gymnasium environments of the two tasks, built on the domain's own physics and tables
+    "envs": _layer("demoshape.envs", "core", "numpy gymnasium"),
+    # datasets: demoshape's episodes in other tools' formats (Parquet, Minari, npz): they read storage (a session,
+    # hence sqlalchemy for its type) and replay through envs; pyarrow, gymnasium and minari are extras, which the
+    # server imports only when asked for such a download.
+    "datasets": _layer("demoshape.datasets", "core storage envs", "numpy pyarrow gymnasium minari sqlalchemy"),
     "jobs": _layer("demoshape.server.jobs", "core storage", "numpy sqlalchemy distributed"),
     "server": _layer(
         "demoshape.server",
@@ -50,7 +53,7 @@ LAYERS = {
         "core storage protocol jobs server",
         "numpy httpx websockets orjson tqdm numba sqlalchemy distributed uvloop",
     ),
-    "cli": _layer("demoshape.cli", "core storage presentation protocol jobs server tools datasets", None),
+    "cli": _layer("demoshape.cli", "core storage presentation protocol jobs server tools envs datasets", None),
     "package": _layer("demoshape", "", ""),
 }
 """The allow-list matrix: the app (``server``) never imports ``tools`` or ``cli``; the domain imports no layer."""

@@ -323,9 +323,11 @@ def _feature(f: pa.Field, description: str) -> dict[str, Any]:
 
 
 def filter_document(f: DemoFilter) -> dict[str, Any]:
-    """The filter's set fields as JSON (dates as ISO 8601): ``info.json``'s ``filter``."""
+    """The filter's fields that differ from the default (everything, excluded episodes left out) as JSON
+    (dates as ISO 8601): ``info.json``'s ``filter``."""
+    default = asdict(DemoFilter())
     out: dict[str, Any] = {}
     for name, value in asdict(f).items():
-        if value is not None:
+        if value != default[name]:
             out[name] = value.isoformat() if isinstance(value, datetime) else value
     return out

@@ -7,12 +7,10 @@ checks (``_check_consistent``) are the part to move out next.
 from __future__ import annotations
 
 import dataclasses
-import io
 from collections.abc import Iterator
 from datetime import datetime
 from typing import Annotated, Any
 
-import numpy as np
 from fastapi import APIRouter, Depends, Path, Query, Request, Response
 from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import StreamingResponse
@@ -20,7 +18,8 @@ from pydantic import BeforeValidator
 from sqlalchemy.orm import Session
 
 from demoshape.core.demos_format import Demonstration, DemosFormatError, dumps, iter_lines, loads
-from demoshape.core.flappy import TRAJECTORY_FIELDS
+from demoshape.core.replay_check import NotReplayable
+from demoshape.datasets.npz_format import to_npz
 from demoshape.server.api.access import Reader, ReaderDep
 from demoshape.server.api.deps import DbDep, Researcher, get_or_404
 from demoshape.server.api.routes.demonstration_models import (
@@ -107,6 +106,12 @@ def _label(found: labels.Effective | None) -> LabelState:
     return LabelState(excluded=found.excluded, quality=found.quality, reason=found.reason, source=found.source)
 
 
+def refuse_empty(db: Session, f: data.DemoFilter) -> None:
+    """An export of nothing is a mistake in the filter: 404 ``no_demonstrations`` rather than an empty file."""
+    if data.count_demonstrations(db, f) == 0:
+        raise ApiError(404, "no_demonstrations", "the filter matches no demonstration: nothing to export")
+
+
 def _summary(e: EpisodeRecord, g: GameRecord, player: str) -> dict[str, Any]:
     return {
         "episode_id": data.episode_id(g.id, e.index),
@@ -165,12 +170,14 @@ def list_demonstrations(
     responses={
         200: {"content": {"application/x-ndjson": {"schema": {"type": "string"}}}, "description": "JSON Lines"},
         **READ,
+        **responses(404),
     },
 )
-def export_jsonl(request: Request, f: FilterDep, who: ReaderDep) -> StreamingResponse:
+def export_jsonl(request: Request, db: DbDep, f: FilterDep, who: ReaderDep) -> StreamingResponse:
     """The matching episodes in the demonstrations JSON Lines format (``docs/formats.md``); the access and
-    filters of the list."""
+    filters of the list; a filter that matches nothing gets a 404 ``no_demonstrations``."""
     f = _readable(f, who)
+    refuse_empty(db, f)
     sessions = request.app.state.sessions
 
     def lines() -> Iterator[bytes]:
@@ -200,31 +207,17 @@ def export_jsonl(request: Request, f: FilterDep, who: ReaderDep) -> StreamingRes
             "description": "NumPy .npz",
         },
         **READ,
+        **responses(404),
     },
 )
 def export_npz(db: DbDep, f: FilterDep, who: ReaderDep) -> Response:
-    """The matching episodes as one NumPy ``.npz``: concatenated per-tick arrays and per-episode columns."""
+    """The matching episodes as one NumPy ``.npz``: concatenated per-tick arrays and per-episode columns
+    (``physics`` as JSON text among them, so that ``demoshape import --format npz`` can replay each game)."""
     f = _readable(f, who)
-    demos = list(data.iter_demonstrations(db, f))
-    offsets = np.zeros(len(demos) + 1, dtype=np.int64)
-    offsets[1:] = np.cumsum([d.length for d in demos])
-    arrays: dict[str, Any] = {"offsets": offsets}  # savez_compressed(**arrays) is typed for its keyword flags
-    for name in TRAJECTORY_FIELDS:
-        dtype = np.int64 if name in data.INT_FIELDS else np.float64
-        parts = [d.arrays[name] for d in demos]
-        arrays[name] = np.concatenate(parts).astype(dtype) if parts else np.zeros(0, dtype=dtype)
-    arrays["episode_id"] = np.array([d.episode_id for d in demos], dtype=str)
-    arrays["game_id"] = np.array([d.game_id for d in demos], dtype=str)
-    arrays["player"] = np.array([d.player for d in demos], dtype=str)
-    arrays["source"] = np.array([d.source for d in demos], dtype=str)
-    arrays["success"] = np.array([d.success for d in demos], dtype=bool)
-    arrays["complete"] = np.array([d.complete for d in demos], dtype=bool)
-    arrays["episode_index"] = np.array([d.episode_index for d in demos], dtype=np.int64)
-    arrays["seed"] = np.array([d.seed for d in demos], dtype=np.int64)
-    buf = io.BytesIO()
-    np.savez_compressed(buf, **arrays)
+    refuse_empty(db, f)
+    body = to_npz(list(data.iter_demonstrations(db, f)))
     return Response(
-        buf.getvalue(),
+        body,
         media_type="application/octet-stream",
         headers={"Content-Disposition": 'attachment; filename="demonstrations.npz"'},
     )
@@ -246,7 +239,8 @@ def export_npz(db: DbDep, f: FilterDep, who: ReaderDep) -> Response:
 )
 async def import_jsonl(request: Request, db: DbDep) -> Imported:
     """Demonstrations JSON Lines in the body. The whole file is validated first: a bad line gets a 422 naming
-    the line and field, and nothing of the file is stored."""
+    the line and field, a game that does not replay from its seed, physics and inputs a 422 ``does_not_replay``
+    naming the game, episode, step and field; in either case nothing of the file is stored."""
     limit = request.app.state.settings.max_import_bytes
     size = int(request.headers.get("content-length") or 0)
     if size > limit:
@@ -274,7 +268,10 @@ def _import(db: Session, body: bytes) -> Imported:
     taken = data.existing_game_ids(db, {d.game_id for d in demos})
     if taken:
         raise ApiError(409, "conflict", f"games already stored: {sorted(taken)[:5]}", game_ids=sorted(taken))
-    n = data.import_demonstrations(db, demos)
+    try:
+        n = data.import_demonstrations(db, demos)
+    except NotReplayable as exc:
+        raise ApiError(422, "does_not_replay", str(exc), **exc.divergence.details()) from None
     return Imported(imported=n, games=len({d.game_id for d in demos}))
 
 

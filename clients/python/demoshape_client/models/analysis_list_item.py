@@ -8,11 +8,13 @@ from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
 
+from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
   from ..models.analysis_list_item_params import AnalysisListItemParams
   from ..models.analysis_list_item_summary_type_0 import AnalysisListItemSummaryType0
+  from ..models.analysis_list_item_withdrawn_type_0 import AnalysisListItemWithdrawnType0
   from ..models.job_out import JobOut
 
 
@@ -35,6 +37,8 @@ class AnalysisListItem:
             created_at (None | str):
             demonstrations (int):
             summary (AnalysisListItemSummaryType0 | None):
+            withdrawn (AnalysisListItemWithdrawnType0 | None | Unset): set when built on withdrawn data (docs/curation.md):
+                episodes, withdrawals
      """
 
     id: str
@@ -44,6 +48,7 @@ class AnalysisListItem:
     created_at: None | str
     demonstrations: int
     summary: AnalysisListItemSummaryType0 | None
+    withdrawn: AnalysisListItemWithdrawnType0 | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
 
@@ -53,6 +58,7 @@ class AnalysisListItem:
     def to_dict(self) -> dict[str, Any]:
         from ..models.analysis_list_item_params import AnalysisListItemParams # noqa: PLC0415
         from ..models.analysis_list_item_summary_type_0 import AnalysisListItemSummaryType0 # noqa: PLC0415
+        from ..models.analysis_list_item_withdrawn_type_0 import AnalysisListItemWithdrawnType0 # noqa: PLC0415
         from ..models.job_out import JobOut # noqa: PLC0415
         id = self.id
 
@@ -77,6 +83,14 @@ class AnalysisListItem:
         else:
             summary = self.summary
 
+        withdrawn: dict[str, Any] | None | Unset
+        if isinstance(self.withdrawn, Unset):
+            withdrawn = UNSET
+        elif isinstance(self.withdrawn, AnalysisListItemWithdrawnType0):
+            withdrawn = self.withdrawn.to_dict()
+        else:
+            withdrawn = self.withdrawn
+
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
@@ -89,6 +103,8 @@ class AnalysisListItem:
             "demonstrations": demonstrations,
             "summary": summary,
         })
+        if withdrawn is not UNSET:
+            field_dict["withdrawn"] = withdrawn
 
         return field_dict
 
@@ -98,6 +114,7 @@ class AnalysisListItem:
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.analysis_list_item_params import AnalysisListItemParams # noqa: PLC0415
         from ..models.analysis_list_item_summary_type_0 import AnalysisListItemSummaryType0 # noqa: PLC0415
+        from ..models.analysis_list_item_withdrawn_type_0 import AnalysisListItemWithdrawnType0 # noqa: PLC0415
         from ..models.job_out import JobOut # noqa: PLC0415
         d = dict(src_dict)
         id = d.pop("id")
@@ -155,6 +172,26 @@ class AnalysisListItem:
         summary = _parse_summary(d.pop("summary"))
 
 
+        def _parse_withdrawn(data: object) -> AnalysisListItemWithdrawnType0 | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                withdrawn_type_0 = AnalysisListItemWithdrawnType0.from_dict(data)
+
+
+
+                return withdrawn_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(AnalysisListItemWithdrawnType0 | None | Unset, data)
+
+        withdrawn = _parse_withdrawn(d.pop("withdrawn", UNSET))
+
+
         analysis_list_item = cls(
             id=id,
             name=name,
@@ -163,6 +200,7 @@ class AnalysisListItem:
             created_at=created_at,
             demonstrations=demonstrations,
             summary=summary,
+            withdrawn=withdrawn,
         )
 
 

@@ -8,11 +8,13 @@ from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
 
+from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
   from ..models.analysis_out_params import AnalysisOutParams
   from ..models.analysis_out_result_type_0 import AnalysisOutResultType0
+  from ..models.analysis_out_withdrawn_type_0 import AnalysisOutWithdrawnType0
   from ..models.job_out import JobOut
 
 
@@ -34,6 +36,8 @@ class AnalysisOut:
             job (JobOut | None):
             created_at (None | str):
             result (AnalysisOutResultType0 | None):
+            withdrawn (AnalysisOutWithdrawnType0 | None | Unset): set when built on withdrawn data (docs/curation.md):
+                episodes, withdrawals
      """
 
     id: str
@@ -42,6 +46,7 @@ class AnalysisOut:
     job: JobOut | None
     created_at: None | str
     result: AnalysisOutResultType0 | None
+    withdrawn: AnalysisOutWithdrawnType0 | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
 
@@ -51,6 +56,7 @@ class AnalysisOut:
     def to_dict(self) -> dict[str, Any]:
         from ..models.analysis_out_params import AnalysisOutParams # noqa: PLC0415
         from ..models.analysis_out_result_type_0 import AnalysisOutResultType0 # noqa: PLC0415
+        from ..models.analysis_out_withdrawn_type_0 import AnalysisOutWithdrawnType0 # noqa: PLC0415
         from ..models.job_out import JobOut # noqa: PLC0415
         id = self.id
 
@@ -73,6 +79,14 @@ class AnalysisOut:
         else:
             result = self.result
 
+        withdrawn: dict[str, Any] | None | Unset
+        if isinstance(self.withdrawn, Unset):
+            withdrawn = UNSET
+        elif isinstance(self.withdrawn, AnalysisOutWithdrawnType0):
+            withdrawn = self.withdrawn.to_dict()
+        else:
+            withdrawn = self.withdrawn
+
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
@@ -84,6 +98,8 @@ class AnalysisOut:
             "created_at": created_at,
             "result": result,
         })
+        if withdrawn is not UNSET:
+            field_dict["withdrawn"] = withdrawn
 
         return field_dict
 
@@ -93,6 +109,7 @@ class AnalysisOut:
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.analysis_out_params import AnalysisOutParams # noqa: PLC0415
         from ..models.analysis_out_result_type_0 import AnalysisOutResultType0 # noqa: PLC0415
+        from ..models.analysis_out_withdrawn_type_0 import AnalysisOutWithdrawnType0 # noqa: PLC0415
         from ..models.job_out import JobOut # noqa: PLC0415
         d = dict(src_dict)
         id = d.pop("id")
@@ -148,6 +165,26 @@ class AnalysisOut:
         result = _parse_result(d.pop("result"))
 
 
+        def _parse_withdrawn(data: object) -> AnalysisOutWithdrawnType0 | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                withdrawn_type_0 = AnalysisOutWithdrawnType0.from_dict(data)
+
+
+
+                return withdrawn_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(AnalysisOutWithdrawnType0 | None | Unset, data)
+
+        withdrawn = _parse_withdrawn(d.pop("withdrawn", UNSET))
+
+
         analysis_out = cls(
             id=id,
             name=name,
@@ -155,6 +192,7 @@ class AnalysisOut:
             job=job,
             created_at=created_at,
             result=result,
+            withdrawn=withdrawn,
         )
 
 

@@ -9,11 +9,13 @@ from attrs import field as _attrs_field
 from ..types import UNSET, Unset
 
 from ..models.demonstration_out_source import DemonstrationOutSource
+from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
   from ..models.demonstration_out_physics import DemonstrationOutPhysics
   from ..models.demonstration_out_trajectory import DemonstrationOutTrajectory
+  from ..models.label_state import LabelState
 
 
 
@@ -42,6 +44,7 @@ class DemonstrationOut:
             seed (int):
             physics (DemonstrationOutPhysics):
             trajectory (DemonstrationOutTrajectory):
+            label (LabelState | None | Unset): researchers only; null for a session token
      """
 
     episode_id: str
@@ -58,6 +61,7 @@ class DemonstrationOut:
     seed: int
     physics: DemonstrationOutPhysics
     trajectory: DemonstrationOutTrajectory
+    label: LabelState | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
 
@@ -67,6 +71,7 @@ class DemonstrationOut:
     def to_dict(self) -> dict[str, Any]:
         from ..models.demonstration_out_physics import DemonstrationOutPhysics # noqa: PLC0415
         from ..models.demonstration_out_trajectory import DemonstrationOutTrajectory # noqa: PLC0415
+        from ..models.label_state import LabelState # noqa: PLC0415
         episode_id = self.episode_id
 
         game_id = self.game_id
@@ -96,6 +101,14 @@ class DemonstrationOut:
 
         trajectory = self.trajectory.to_dict()
 
+        label: dict[str, Any] | None | Unset
+        if isinstance(self.label, Unset):
+            label = UNSET
+        elif isinstance(self.label, LabelState):
+            label = self.label.to_dict()
+        else:
+            label = self.label
+
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
@@ -115,6 +128,8 @@ class DemonstrationOut:
             "physics": physics,
             "trajectory": trajectory,
         })
+        if label is not UNSET:
+            field_dict["label"] = label
 
         return field_dict
 
@@ -124,6 +139,7 @@ class DemonstrationOut:
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.demonstration_out_physics import DemonstrationOutPhysics # noqa: PLC0415
         from ..models.demonstration_out_trajectory import DemonstrationOutTrajectory # noqa: PLC0415
+        from ..models.label_state import LabelState # noqa: PLC0415
         d = dict(src_dict)
         episode_id = d.pop("episode_id")
 
@@ -168,6 +184,26 @@ class DemonstrationOut:
 
 
 
+        def _parse_label(data: object) -> LabelState | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                label_type_0 = LabelState.from_dict(data)
+
+
+
+                return label_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(LabelState | None | Unset, data)
+
+        label = _parse_label(d.pop("label", UNSET))
+
+
         demonstration_out = cls(
             episode_id=episode_id,
             game_id=game_id,
@@ -183,6 +219,7 @@ class DemonstrationOut:
             seed=seed,
             physics=physics,
             trajectory=trajectory,
+            label=label,
         )
 
 

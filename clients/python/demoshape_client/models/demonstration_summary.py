@@ -9,8 +9,11 @@ from attrs import field as _attrs_field
 from ..types import UNSET, Unset
 
 from ..models.demonstration_summary_source import DemonstrationSummarySource
+from ..types import UNSET, Unset
 from typing import cast
 
+if TYPE_CHECKING:
+  from ..models.label_state import LabelState
 
 
 
@@ -36,6 +39,7 @@ class DemonstrationSummary:
             start_tick (int):
             window_middle (float):
             created_at (None | str): ISO 8601
+            label (LabelState | None | Unset): researchers only; null for a session token
      """
 
     episode_id: str
@@ -49,6 +53,7 @@ class DemonstrationSummary:
     start_tick: int
     window_middle: float
     created_at: None | str
+    label: LabelState | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
 
@@ -56,6 +61,7 @@ class DemonstrationSummary:
 
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.label_state import LabelState # noqa: PLC0415
         episode_id = self.episode_id
 
         game_id = self.game_id
@@ -79,6 +85,14 @@ class DemonstrationSummary:
         created_at: None | str
         created_at = self.created_at
 
+        label: dict[str, Any] | None | Unset
+        if isinstance(self.label, Unset):
+            label = UNSET
+        elif isinstance(self.label, LabelState):
+            label = self.label.to_dict()
+        else:
+            label = self.label
+
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
@@ -95,6 +109,8 @@ class DemonstrationSummary:
             "window_middle": window_middle,
             "created_at": created_at,
         })
+        if label is not UNSET:
+            field_dict["label"] = label
 
         return field_dict
 
@@ -102,6 +118,7 @@ class DemonstrationSummary:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.label_state import LabelState # noqa: PLC0415
         d = dict(src_dict)
         episode_id = d.pop("episode_id")
 
@@ -134,6 +151,26 @@ class DemonstrationSummary:
         created_at = _parse_created_at(d.pop("created_at"))
 
 
+        def _parse_label(data: object) -> LabelState | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                label_type_0 = LabelState.from_dict(data)
+
+
+
+                return label_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(LabelState | None | Unset, data)
+
+        label = _parse_label(d.pop("label", UNSET))
+
+
         demonstration_summary = cls(
             episode_id=episode_id,
             game_id=game_id,
@@ -146,6 +183,7 @@ class DemonstrationSummary:
             start_tick=start_tick,
             window_middle=window_middle,
             created_at=created_at,
+            label=label,
         )
 
 

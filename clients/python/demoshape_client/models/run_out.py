@@ -8,11 +8,13 @@ from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
 
+from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
   from ..models.job_out import JobOut
   from ..models.run_out_params import RunOutParams
+  from ..models.run_out_withdrawn_type_0 import RunOutWithdrawnType0
 
 
 
@@ -34,6 +36,8 @@ class RunOut:
             created_at (None | str):
             has_results (bool):
             partial (bool):
+            withdrawn (None | RunOutWithdrawnType0 | Unset): set when built on withdrawn data (docs/curation.md): episodes,
+                withdrawals
      """
 
     id: str
@@ -44,6 +48,7 @@ class RunOut:
     created_at: None | str
     has_results: bool
     partial: bool
+    withdrawn: None | RunOutWithdrawnType0 | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
 
@@ -53,6 +58,7 @@ class RunOut:
     def to_dict(self) -> dict[str, Any]:
         from ..models.job_out import JobOut # noqa: PLC0415
         from ..models.run_out_params import RunOutParams # noqa: PLC0415
+        from ..models.run_out_withdrawn_type_0 import RunOutWithdrawnType0 # noqa: PLC0415
         id = self.id
 
         name = self.name
@@ -75,6 +81,14 @@ class RunOut:
 
         partial = self.partial
 
+        withdrawn: dict[str, Any] | None | Unset
+        if isinstance(self.withdrawn, Unset):
+            withdrawn = UNSET
+        elif isinstance(self.withdrawn, RunOutWithdrawnType0):
+            withdrawn = self.withdrawn.to_dict()
+        else:
+            withdrawn = self.withdrawn
+
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
@@ -88,6 +102,8 @@ class RunOut:
             "has_results": has_results,
             "partial": partial,
         })
+        if withdrawn is not UNSET:
+            field_dict["withdrawn"] = withdrawn
 
         return field_dict
 
@@ -97,6 +113,7 @@ class RunOut:
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.job_out import JobOut # noqa: PLC0415
         from ..models.run_out_params import RunOutParams # noqa: PLC0415
+        from ..models.run_out_withdrawn_type_0 import RunOutWithdrawnType0 # noqa: PLC0415
         d = dict(src_dict)
         id = d.pop("id")
 
@@ -145,6 +162,26 @@ class RunOut:
 
         partial = d.pop("partial")
 
+        def _parse_withdrawn(data: object) -> None | RunOutWithdrawnType0 | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                withdrawn_type_0 = RunOutWithdrawnType0.from_dict(data)
+
+
+
+                return withdrawn_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | RunOutWithdrawnType0 | Unset, data)
+
+        withdrawn = _parse_withdrawn(d.pop("withdrawn", UNSET))
+
+
         run_out = cls(
             id=id,
             name=name,
@@ -154,6 +191,7 @@ class RunOut:
             created_at=created_at,
             has_results=has_results,
             partial=partial,
+            withdrawn=withdrawn,
         )
 
 

@@ -15,6 +15,7 @@ if TYPE_CHECKING:
   from ..models.job_out import JobOut
   from ..models.sweep_cell_out import SweepCellOut
   from ..models.sweep_out_params import SweepOutParams
+  from ..models.sweep_out_withdrawn_type_0 import SweepOutWithdrawnType0
 
 
 
@@ -37,6 +38,8 @@ class SweepOut:
             cells_done (int):
             cells_total (int):
             cells (list[SweepCellOut] | None | Unset):
+            withdrawn (None | SweepOutWithdrawnType0 | Unset): set when built on withdrawn data (docs/curation.md):
+                episodes, withdrawals
      """
 
     id: str
@@ -47,6 +50,7 @@ class SweepOut:
     cells_done: int
     cells_total: int
     cells: list[SweepCellOut] | None | Unset = UNSET
+    withdrawn: None | SweepOutWithdrawnType0 | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
 
@@ -57,6 +61,7 @@ class SweepOut:
         from ..models.job_out import JobOut # noqa: PLC0415
         from ..models.sweep_cell_out import SweepCellOut # noqa: PLC0415
         from ..models.sweep_out_params import SweepOutParams # noqa: PLC0415
+        from ..models.sweep_out_withdrawn_type_0 import SweepOutWithdrawnType0 # noqa: PLC0415
         id = self.id
 
         name = self.name
@@ -89,6 +94,14 @@ class SweepOut:
         else:
             cells = self.cells
 
+        withdrawn: dict[str, Any] | None | Unset
+        if isinstance(self.withdrawn, Unset):
+            withdrawn = UNSET
+        elif isinstance(self.withdrawn, SweepOutWithdrawnType0):
+            withdrawn = self.withdrawn.to_dict()
+        else:
+            withdrawn = self.withdrawn
+
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
@@ -103,6 +116,8 @@ class SweepOut:
         })
         if cells is not UNSET:
             field_dict["cells"] = cells
+        if withdrawn is not UNSET:
+            field_dict["withdrawn"] = withdrawn
 
         return field_dict
 
@@ -113,6 +128,7 @@ class SweepOut:
         from ..models.job_out import JobOut # noqa: PLC0415
         from ..models.sweep_cell_out import SweepCellOut # noqa: PLC0415
         from ..models.sweep_out_params import SweepOutParams # noqa: PLC0415
+        from ..models.sweep_out_withdrawn_type_0 import SweepOutWithdrawnType0 # noqa: PLC0415
         d = dict(src_dict)
         id = d.pop("id")
 
@@ -178,6 +194,26 @@ class SweepOut:
         cells = _parse_cells(d.pop("cells", UNSET))
 
 
+        def _parse_withdrawn(data: object) -> None | SweepOutWithdrawnType0 | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                withdrawn_type_0 = SweepOutWithdrawnType0.from_dict(data)
+
+
+
+                return withdrawn_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | SweepOutWithdrawnType0 | Unset, data)
+
+        withdrawn = _parse_withdrawn(d.pop("withdrawn", UNSET))
+
+
         sweep_out = cls(
             id=id,
             name=name,
@@ -187,6 +223,7 @@ class SweepOut:
             cells_done=cells_done,
             cells_total=cells_total,
             cells=cells,
+            withdrawn=withdrawn,
         )
 
 

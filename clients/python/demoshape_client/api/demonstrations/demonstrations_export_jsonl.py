@@ -8,6 +8,7 @@ from ...client import AuthenticatedClient, Client
 from ...types import Response, UNSET
 from ... import errors
 
+from ...models.demonstrations_export_jsonl_quality_type_0 import DemonstrationsExportJsonlQualityType0
 from ...models.demonstrations_export_jsonl_source_type_0 import DemonstrationsExportJsonlSourceType0
 from ...models.error_out import ErrorOut
 from ...types import UNSET, Unset
@@ -25,6 +26,11 @@ def _get_kwargs(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
+    session: None | str | Unset = UNSET,
+    include_excluded: bool | Unset = False,
+    excluded: bool | None | Unset = UNSET,
+    quality: DemonstrationsExportJsonlQualityType0 | None | Unset = UNSET,
 
 ) -> dict[str, Any]:
     
@@ -88,6 +94,38 @@ def _get_kwargs(
         json_game_id = game_id
     params["game_id"] = json_game_id
 
+    json_study: None | str | Unset
+    if isinstance(study, Unset):
+        json_study = UNSET
+    else:
+        json_study = study
+    params["study"] = json_study
+
+    json_session: None | str | Unset
+    if isinstance(session, Unset):
+        json_session = UNSET
+    else:
+        json_session = session
+    params["session"] = json_session
+
+    params["include_excluded"] = include_excluded
+
+    json_excluded: bool | None | Unset
+    if isinstance(excluded, Unset):
+        json_excluded = UNSET
+    else:
+        json_excluded = excluded
+    params["excluded"] = json_excluded
+
+    json_quality: None | str | Unset
+    if isinstance(quality, Unset):
+        json_quality = UNSET
+    elif isinstance(quality, DemonstrationsExportJsonlQualityType0):
+        json_quality = quality.value
+    else:
+        json_quality = quality
+    params["quality"] = json_quality
+
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -107,6 +145,27 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
     if response.status_code == 200:
         response_200 = cast(str, response.content)
         return response_200
+
+    if response.status_code == 401:
+        response_401 = ErrorOut.from_dict(response.json())
+
+
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = ErrorOut.from_dict(response.json())
+
+
+
+        return response_403
+
+    if response.status_code == 404:
+        response_404 = ErrorOut.from_dict(response.json())
+
+
+
+        return response_404
 
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
@@ -146,7 +205,7 @@ def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
 def sync_detailed(
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
     player: None | str | Unset = UNSET,
     success: bool | None | Unset = UNSET,
     source: DemonstrationsExportJsonlSourceType0 | None | Unset = UNSET,
@@ -154,11 +213,17 @@ def sync_detailed(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
+    session: None | str | Unset = UNSET,
+    include_excluded: bool | Unset = False,
+    excluded: bool | None | Unset = UNSET,
+    quality: DemonstrationsExportJsonlQualityType0 | None | Unset = UNSET,
 
 ) -> Response[ErrorOut | str]:
     """ Export Jsonl
 
-     The matching episodes in the demonstrations JSON Lines format (``docs/formats.md``).
+     The matching episodes in the demonstrations JSON Lines format (``docs/formats.md``); the access and
+    filters of the list; a filter that matches nothing gets a 404 ``no_demonstrations``.
 
     Args:
         player (None | str | Unset):
@@ -168,6 +233,12 @@ def sync_detailed(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
+        session (None | str | Unset): a session id
+        include_excluded (bool | Unset): list the excluded episodes too Default: False.
+        excluded (bool | None | Unset): only the excluded (true) or included (false)
+        quality (DemonstrationsExportJsonlQualityType0 | None | Unset): only this effective
+            quality; none: without one
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -186,6 +257,11 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
+session=session,
+include_excluded=include_excluded,
+excluded=excluded,
+quality=quality,
 
     )
 
@@ -197,7 +273,7 @@ game_id=game_id,
 
 def sync(
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
     player: None | str | Unset = UNSET,
     success: bool | None | Unset = UNSET,
     source: DemonstrationsExportJsonlSourceType0 | None | Unset = UNSET,
@@ -205,11 +281,17 @@ def sync(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
+    session: None | str | Unset = UNSET,
+    include_excluded: bool | Unset = False,
+    excluded: bool | None | Unset = UNSET,
+    quality: DemonstrationsExportJsonlQualityType0 | None | Unset = UNSET,
 
 ) -> ErrorOut | str | None:
     """ Export Jsonl
 
-     The matching episodes in the demonstrations JSON Lines format (``docs/formats.md``).
+     The matching episodes in the demonstrations JSON Lines format (``docs/formats.md``); the access and
+    filters of the list; a filter that matches nothing gets a 404 ``no_demonstrations``.
 
     Args:
         player (None | str | Unset):
@@ -219,6 +301,12 @@ def sync(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
+        session (None | str | Unset): a session id
+        include_excluded (bool | Unset): list the excluded episodes too Default: False.
+        excluded (bool | None | Unset): only the excluded (true) or included (false)
+        quality (DemonstrationsExportJsonlQualityType0 | None | Unset): only this effective
+            quality; none: without one
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -238,12 +326,17 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
+session=session,
+include_excluded=include_excluded,
+excluded=excluded,
+quality=quality,
 
     ).parsed
 
 async def asyncio_detailed(
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
     player: None | str | Unset = UNSET,
     success: bool | None | Unset = UNSET,
     source: DemonstrationsExportJsonlSourceType0 | None | Unset = UNSET,
@@ -251,11 +344,17 @@ async def asyncio_detailed(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
+    session: None | str | Unset = UNSET,
+    include_excluded: bool | Unset = False,
+    excluded: bool | None | Unset = UNSET,
+    quality: DemonstrationsExportJsonlQualityType0 | None | Unset = UNSET,
 
 ) -> Response[ErrorOut | str]:
     """ Export Jsonl
 
-     The matching episodes in the demonstrations JSON Lines format (``docs/formats.md``).
+     The matching episodes in the demonstrations JSON Lines format (``docs/formats.md``); the access and
+    filters of the list; a filter that matches nothing gets a 404 ``no_demonstrations``.
 
     Args:
         player (None | str | Unset):
@@ -265,6 +364,12 @@ async def asyncio_detailed(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
+        session (None | str | Unset): a session id
+        include_excluded (bool | Unset): list the excluded episodes too Default: False.
+        excluded (bool | None | Unset): only the excluded (true) or included (false)
+        quality (DemonstrationsExportJsonlQualityType0 | None | Unset): only this effective
+            quality; none: without one
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -283,6 +388,11 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
+session=session,
+include_excluded=include_excluded,
+excluded=excluded,
+quality=quality,
 
     )
 
@@ -294,7 +404,7 @@ game_id=game_id,
 
 async def asyncio(
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
     player: None | str | Unset = UNSET,
     success: bool | None | Unset = UNSET,
     source: DemonstrationsExportJsonlSourceType0 | None | Unset = UNSET,
@@ -302,11 +412,17 @@ async def asyncio(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
+    session: None | str | Unset = UNSET,
+    include_excluded: bool | Unset = False,
+    excluded: bool | None | Unset = UNSET,
+    quality: DemonstrationsExportJsonlQualityType0 | None | Unset = UNSET,
 
 ) -> ErrorOut | str | None:
     """ Export Jsonl
 
-     The matching episodes in the demonstrations JSON Lines format (``docs/formats.md``).
+     The matching episodes in the demonstrations JSON Lines format (``docs/formats.md``); the access and
+    filters of the list; a filter that matches nothing gets a 404 ``no_demonstrations``.
 
     Args:
         player (None | str | Unset):
@@ -316,6 +432,12 @@ async def asyncio(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
+        session (None | str | Unset): a session id
+        include_excluded (bool | Unset): list the excluded episodes too Default: False.
+        excluded (bool | None | Unset): only the excluded (true) or included (false)
+        quality (DemonstrationsExportJsonlQualityType0 | None | Unset): only this effective
+            quality; none: without one
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -335,5 +457,10 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
+session=session,
+include_excluded=include_excluded,
+excluded=excluded,
+quality=quality,
 
     )).parsed

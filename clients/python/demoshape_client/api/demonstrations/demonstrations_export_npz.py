@@ -8,6 +8,7 @@ from ...client import AuthenticatedClient, Client
 from ...types import Response, UNSET
 from ... import errors
 
+from ...models.demonstrations_export_npz_quality_type_0 import DemonstrationsExportNpzQualityType0
 from ...models.demonstrations_export_npz_source_type_0 import DemonstrationsExportNpzSourceType0
 from ...models.error_out import ErrorOut
 from ...types import File, FileTypes
@@ -27,6 +28,11 @@ def _get_kwargs(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
+    session: None | str | Unset = UNSET,
+    include_excluded: bool | Unset = False,
+    excluded: bool | None | Unset = UNSET,
+    quality: DemonstrationsExportNpzQualityType0 | None | Unset = UNSET,
 
 ) -> dict[str, Any]:
     
@@ -90,6 +96,38 @@ def _get_kwargs(
         json_game_id = game_id
     params["game_id"] = json_game_id
 
+    json_study: None | str | Unset
+    if isinstance(study, Unset):
+        json_study = UNSET
+    else:
+        json_study = study
+    params["study"] = json_study
+
+    json_session: None | str | Unset
+    if isinstance(session, Unset):
+        json_session = UNSET
+    else:
+        json_session = session
+    params["session"] = json_session
+
+    params["include_excluded"] = include_excluded
+
+    json_excluded: bool | None | Unset
+    if isinstance(excluded, Unset):
+        json_excluded = UNSET
+    else:
+        json_excluded = excluded
+    params["excluded"] = json_excluded
+
+    json_quality: None | str | Unset
+    if isinstance(quality, Unset):
+        json_quality = UNSET
+    elif isinstance(quality, DemonstrationsExportNpzQualityType0):
+        json_quality = quality.value
+    else:
+        json_quality = quality
+    params["quality"] = json_quality
+
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -114,6 +152,27 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
 
         return response_200
+
+    if response.status_code == 401:
+        response_401 = ErrorOut.from_dict(response.json())
+
+
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = ErrorOut.from_dict(response.json())
+
+
+
+        return response_403
+
+    if response.status_code == 404:
+        response_404 = ErrorOut.from_dict(response.json())
+
+
+
+        return response_404
 
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
@@ -153,7 +212,7 @@ def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
 def sync_detailed(
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
     player: None | str | Unset = UNSET,
     success: bool | None | Unset = UNSET,
     source: DemonstrationsExportNpzSourceType0 | None | Unset = UNSET,
@@ -161,11 +220,18 @@ def sync_detailed(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
+    session: None | str | Unset = UNSET,
+    include_excluded: bool | Unset = False,
+    excluded: bool | None | Unset = UNSET,
+    quality: DemonstrationsExportNpzQualityType0 | None | Unset = UNSET,
 
 ) -> Response[ErrorOut | File]:
     """ Export Npz
 
-     The matching episodes as one NumPy ``.npz``: concatenated per-tick arrays and per-episode columns.
+     The matching episodes as one NumPy ``.npz``: concatenated per-tick arrays and per-episode columns
+    (``physics`` as JSON text among them, so that ``demoshape import --format npz`` can replay each
+    game).
 
     Args:
         player (None | str | Unset):
@@ -175,6 +241,12 @@ def sync_detailed(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
+        session (None | str | Unset): a session id
+        include_excluded (bool | Unset): list the excluded episodes too Default: False.
+        excluded (bool | None | Unset): only the excluded (true) or included (false)
+        quality (DemonstrationsExportNpzQualityType0 | None | Unset): only this effective quality;
+            none: without one
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -193,6 +265,11 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
+session=session,
+include_excluded=include_excluded,
+excluded=excluded,
+quality=quality,
 
     )
 
@@ -204,7 +281,7 @@ game_id=game_id,
 
 def sync(
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
     player: None | str | Unset = UNSET,
     success: bool | None | Unset = UNSET,
     source: DemonstrationsExportNpzSourceType0 | None | Unset = UNSET,
@@ -212,11 +289,18 @@ def sync(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
+    session: None | str | Unset = UNSET,
+    include_excluded: bool | Unset = False,
+    excluded: bool | None | Unset = UNSET,
+    quality: DemonstrationsExportNpzQualityType0 | None | Unset = UNSET,
 
 ) -> ErrorOut | File | None:
     """ Export Npz
 
-     The matching episodes as one NumPy ``.npz``: concatenated per-tick arrays and per-episode columns.
+     The matching episodes as one NumPy ``.npz``: concatenated per-tick arrays and per-episode columns
+    (``physics`` as JSON text among them, so that ``demoshape import --format npz`` can replay each
+    game).
 
     Args:
         player (None | str | Unset):
@@ -226,6 +310,12 @@ def sync(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
+        session (None | str | Unset): a session id
+        include_excluded (bool | Unset): list the excluded episodes too Default: False.
+        excluded (bool | None | Unset): only the excluded (true) or included (false)
+        quality (DemonstrationsExportNpzQualityType0 | None | Unset): only this effective quality;
+            none: without one
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -245,12 +335,17 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
+session=session,
+include_excluded=include_excluded,
+excluded=excluded,
+quality=quality,
 
     ).parsed
 
 async def asyncio_detailed(
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
     player: None | str | Unset = UNSET,
     success: bool | None | Unset = UNSET,
     source: DemonstrationsExportNpzSourceType0 | None | Unset = UNSET,
@@ -258,11 +353,18 @@ async def asyncio_detailed(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
+    session: None | str | Unset = UNSET,
+    include_excluded: bool | Unset = False,
+    excluded: bool | None | Unset = UNSET,
+    quality: DemonstrationsExportNpzQualityType0 | None | Unset = UNSET,
 
 ) -> Response[ErrorOut | File]:
     """ Export Npz
 
-     The matching episodes as one NumPy ``.npz``: concatenated per-tick arrays and per-episode columns.
+     The matching episodes as one NumPy ``.npz``: concatenated per-tick arrays and per-episode columns
+    (``physics`` as JSON text among them, so that ``demoshape import --format npz`` can replay each
+    game).
 
     Args:
         player (None | str | Unset):
@@ -272,6 +374,12 @@ async def asyncio_detailed(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
+        session (None | str | Unset): a session id
+        include_excluded (bool | Unset): list the excluded episodes too Default: False.
+        excluded (bool | None | Unset): only the excluded (true) or included (false)
+        quality (DemonstrationsExportNpzQualityType0 | None | Unset): only this effective quality;
+            none: without one
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -290,6 +398,11 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
+session=session,
+include_excluded=include_excluded,
+excluded=excluded,
+quality=quality,
 
     )
 
@@ -301,7 +414,7 @@ game_id=game_id,
 
 async def asyncio(
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
     player: None | str | Unset = UNSET,
     success: bool | None | Unset = UNSET,
     source: DemonstrationsExportNpzSourceType0 | None | Unset = UNSET,
@@ -309,11 +422,18 @@ async def asyncio(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
+    session: None | str | Unset = UNSET,
+    include_excluded: bool | Unset = False,
+    excluded: bool | None | Unset = UNSET,
+    quality: DemonstrationsExportNpzQualityType0 | None | Unset = UNSET,
 
 ) -> ErrorOut | File | None:
     """ Export Npz
 
-     The matching episodes as one NumPy ``.npz``: concatenated per-tick arrays and per-episode columns.
+     The matching episodes as one NumPy ``.npz``: concatenated per-tick arrays and per-episode columns
+    (``physics`` as JSON text among them, so that ``demoshape import --format npz`` can replay each
+    game).
 
     Args:
         player (None | str | Unset):
@@ -323,6 +443,12 @@ async def asyncio(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
+        session (None | str | Unset): a session id
+        include_excluded (bool | Unset): list the excluded episodes too Default: False.
+        excluded (bool | None | Unset): only the excluded (true) or included (false)
+        quality (DemonstrationsExportNpzQualityType0 | None | Unset): only this effective quality;
+            none: without one
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -342,5 +468,10 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
+session=session,
+include_excluded=include_excluded,
+excluded=excluded,
+quality=quality,
 
     )).parsed

@@ -8,6 +8,7 @@ from ...client import AuthenticatedClient, Client
 from ...types import Response, UNSET
 from ... import errors
 
+from ...models.demonstrations_export_parquet_quality_type_0 import DemonstrationsExportParquetQualityType0
 from ...models.demonstrations_export_parquet_source_type_0 import DemonstrationsExportParquetSourceType0
 from ...models.error_out import ErrorOut
 from ...types import File, FileTypes
@@ -27,6 +28,11 @@ def _get_kwargs(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
+    session: None | str | Unset = UNSET,
+    include_excluded: bool | Unset = False,
+    excluded: bool | None | Unset = UNSET,
+    quality: DemonstrationsExportParquetQualityType0 | None | Unset = UNSET,
 
 ) -> dict[str, Any]:
     
@@ -89,6 +95,38 @@ def _get_kwargs(
     else:
         json_game_id = game_id
     params["game_id"] = json_game_id
+
+    json_study: None | str | Unset
+    if isinstance(study, Unset):
+        json_study = UNSET
+    else:
+        json_study = study
+    params["study"] = json_study
+
+    json_session: None | str | Unset
+    if isinstance(session, Unset):
+        json_session = UNSET
+    else:
+        json_session = session
+    params["session"] = json_session
+
+    params["include_excluded"] = include_excluded
+
+    json_excluded: bool | None | Unset
+    if isinstance(excluded, Unset):
+        json_excluded = UNSET
+    else:
+        json_excluded = excluded
+    params["excluded"] = json_excluded
+
+    json_quality: None | str | Unset
+    if isinstance(quality, Unset):
+        json_quality = UNSET
+    elif isinstance(quality, DemonstrationsExportParquetQualityType0):
+        json_quality = quality.value
+    else:
+        json_quality = quality
+    params["quality"] = json_quality
 
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
@@ -189,6 +227,11 @@ def sync_detailed(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
+    session: None | str | Unset = UNSET,
+    include_excluded: bool | Unset = False,
+    excluded: bool | None | Unset = UNSET,
+    quality: DemonstrationsExportParquetQualityType0 | None | Unset = UNSET,
 
 ) -> Response[ErrorOut | File]:
     """ Export Parquet
@@ -207,6 +250,12 @@ def sync_detailed(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
+        session (None | str | Unset): a session id
+        include_excluded (bool | Unset): list the excluded episodes too Default: False.
+        excluded (bool | None | Unset): only the excluded (true) or included (false)
+        quality (DemonstrationsExportParquetQualityType0 | None | Unset): only this effective
+            quality; none: without one
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -225,6 +274,11 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
+session=session,
+include_excluded=include_excluded,
+excluded=excluded,
+quality=quality,
 
     )
 
@@ -244,6 +298,11 @@ def sync(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
+    session: None | str | Unset = UNSET,
+    include_excluded: bool | Unset = False,
+    excluded: bool | None | Unset = UNSET,
+    quality: DemonstrationsExportParquetQualityType0 | None | Unset = UNSET,
 
 ) -> ErrorOut | File | None:
     """ Export Parquet
@@ -262,6 +321,12 @@ def sync(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
+        session (None | str | Unset): a session id
+        include_excluded (bool | Unset): list the excluded episodes too Default: False.
+        excluded (bool | None | Unset): only the excluded (true) or included (false)
+        quality (DemonstrationsExportParquetQualityType0 | None | Unset): only this effective
+            quality; none: without one
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -281,6 +346,11 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
+session=session,
+include_excluded=include_excluded,
+excluded=excluded,
+quality=quality,
 
     ).parsed
 
@@ -294,6 +364,11 @@ async def asyncio_detailed(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
+    session: None | str | Unset = UNSET,
+    include_excluded: bool | Unset = False,
+    excluded: bool | None | Unset = UNSET,
+    quality: DemonstrationsExportParquetQualityType0 | None | Unset = UNSET,
 
 ) -> Response[ErrorOut | File]:
     """ Export Parquet
@@ -312,6 +387,12 @@ async def asyncio_detailed(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
+        session (None | str | Unset): a session id
+        include_excluded (bool | Unset): list the excluded episodes too Default: False.
+        excluded (bool | None | Unset): only the excluded (true) or included (false)
+        quality (DemonstrationsExportParquetQualityType0 | None | Unset): only this effective
+            quality; none: without one
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -330,6 +411,11 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
+session=session,
+include_excluded=include_excluded,
+excluded=excluded,
+quality=quality,
 
     )
 
@@ -349,6 +435,11 @@ async def asyncio(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
+    session: None | str | Unset = UNSET,
+    include_excluded: bool | Unset = False,
+    excluded: bool | None | Unset = UNSET,
+    quality: DemonstrationsExportParquetQualityType0 | None | Unset = UNSET,
 
 ) -> ErrorOut | File | None:
     """ Export Parquet
@@ -367,6 +458,12 @@ async def asyncio(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
+        session (None | str | Unset): a session id
+        include_excluded (bool | Unset): list the excluded episodes too Default: False.
+        excluded (bool | None | Unset): only the excluded (true) or included (false)
+        quality (DemonstrationsExportParquetQualityType0 | None | Unset): only this effective
+            quality; none: without one
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -386,5 +483,10 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
+session=session,
+include_excluded=include_excluded,
+excluded=excluded,
+quality=quality,
 
     )).parsed

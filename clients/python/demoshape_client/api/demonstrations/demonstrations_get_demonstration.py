@@ -42,6 +42,20 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_200
 
+    if response.status_code == 401:
+        response_401 = ErrorOut.from_dict(response.json())
+
+
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = ErrorOut.from_dict(response.json())
+
+
+
+        return response_403
+
     if response.status_code == 404:
         response_404 = ErrorOut.from_dict(response.json())
 
@@ -88,12 +102,12 @@ def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 def sync_detailed(
     episode_id: str,
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
 ) -> Response[DemonstrationOut | ErrorOut]:
     """ Get Demonstration
 
-     One episode with its game's seed and physics and its per-tick trajectory.
+     One episode with its game's seed and physics and its per-tick trajectory (a session token: its own).
 
     Args:
         episode_id (str): <game_id>:<index>
@@ -121,12 +135,12 @@ def sync_detailed(
 def sync(
     episode_id: str,
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
 ) -> DemonstrationOut | ErrorOut | None:
     """ Get Demonstration
 
-     One episode with its game's seed and physics and its per-tick trajectory.
+     One episode with its game's seed and physics and its per-tick trajectory (a session token: its own).
 
     Args:
         episode_id (str): <game_id>:<index>
@@ -149,12 +163,12 @@ client=client,
 async def asyncio_detailed(
     episode_id: str,
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
 ) -> Response[DemonstrationOut | ErrorOut]:
     """ Get Demonstration
 
-     One episode with its game's seed and physics and its per-tick trajectory.
+     One episode with its game's seed and physics and its per-tick trajectory (a session token: its own).
 
     Args:
         episode_id (str): <game_id>:<index>
@@ -182,12 +196,12 @@ async def asyncio_detailed(
 async def asyncio(
     episode_id: str,
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
 ) -> DemonstrationOut | ErrorOut | None:
     """ Get Demonstration
 
-     One episode with its game's seed and physics and its per-tick trajectory.
+     One episode with its game's seed and physics and its per-tick trajectory (a session token: its own).
 
     Args:
         episode_id (str): <game_id>:<index>

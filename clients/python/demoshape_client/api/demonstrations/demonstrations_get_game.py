@@ -42,6 +42,20 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_200
 
+    if response.status_code == 401:
+        response_401 = ErrorOut.from_dict(response.json())
+
+
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = ErrorOut.from_dict(response.json())
+
+
+
+        return response_403
+
     if response.status_code == 404:
         response_404 = ErrorOut.from_dict(response.json())
 
@@ -88,12 +102,12 @@ def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 def sync_detailed(
     game_id: str,
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
 ) -> Response[ErrorOut | GameOut]:
     """ Get Game
 
-     A game's seed, physics, input log and how it ended.
+     A game's seed, physics, input log and how it ended (a session token: its own).
 
     Args:
         game_id (str):
@@ -121,12 +135,12 @@ def sync_detailed(
 def sync(
     game_id: str,
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
 ) -> ErrorOut | GameOut | None:
     """ Get Game
 
-     A game's seed, physics, input log and how it ended.
+     A game's seed, physics, input log and how it ended (a session token: its own).
 
     Args:
         game_id (str):
@@ -149,12 +163,12 @@ client=client,
 async def asyncio_detailed(
     game_id: str,
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
 ) -> Response[ErrorOut | GameOut]:
     """ Get Game
 
-     A game's seed, physics, input log and how it ended.
+     A game's seed, physics, input log and how it ended (a session token: its own).
 
     Args:
         game_id (str):
@@ -182,12 +196,12 @@ async def asyncio_detailed(
 async def asyncio(
     game_id: str,
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
 ) -> ErrorOut | GameOut | None:
     """ Get Game
 
-     A game's seed, physics, input log and how it ended.
+     A game's seed, physics, input log and how it ended (a session token: its own).
 
     Args:
         game_id (str):

@@ -123,7 +123,9 @@ def sync_detailed(
 
      Demonstrations JSON Lines in the body. The whole file is validated first: a bad line gets a 422
     naming
-    the line and field, and nothing of the file is stored.
+    the line and field, a game that does not replay from its seed, physics and inputs a 422
+    ``does_not_replay``
+    naming the game, episode, step and field; in either case nothing of the file is stored.
 
     Args:
         body (File):
@@ -158,7 +160,9 @@ def sync(
 
      Demonstrations JSON Lines in the body. The whole file is validated first: a bad line gets a 422
     naming
-    the line and field, and nothing of the file is stored.
+    the line and field, a game that does not replay from its seed, physics and inputs a 422
+    ``does_not_replay``
+    naming the game, episode, step and field; in either case nothing of the file is stored.
 
     Args:
         body (File):
@@ -188,7 +192,9 @@ async def asyncio_detailed(
 
      Demonstrations JSON Lines in the body. The whole file is validated first: a bad line gets a 422
     naming
-    the line and field, and nothing of the file is stored.
+    the line and field, a game that does not replay from its seed, physics and inputs a 422
+    ``does_not_replay``
+    naming the game, episode, step and field; in either case nothing of the file is stored.
 
     Args:
         body (File):
@@ -223,7 +229,9 @@ async def asyncio(
 
      Demonstrations JSON Lines in the body. The whole file is validated first: a bad line gets a 422
     naming
-    the line and field, and nothing of the file is stored.
+    the line and field, a game that does not replay from its seed, physics and inputs a 422
+    ``does_not_replay``
+    naming the game, episode, step and field; in either case nothing of the file is stored.
 
     Args:
         body (File):

@@ -9,6 +9,7 @@ from ...types import Response, UNSET
 from ... import errors
 
 from ...models.demonstration_page import DemonstrationPage
+from ...models.demonstrations_list_demonstrations_quality_type_0 import DemonstrationsListDemonstrationsQualityType0
 from ...models.demonstrations_list_demonstrations_source_type_0 import DemonstrationsListDemonstrationsSourceType0
 from ...models.error_out import ErrorOut
 from ...types import UNSET, Unset
@@ -28,6 +29,11 @@ def _get_kwargs(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
+    session: None | str | Unset = UNSET,
+    include_excluded: bool | Unset = False,
+    excluded: bool | None | Unset = UNSET,
+    quality: DemonstrationsListDemonstrationsQualityType0 | None | Unset = UNSET,
 
 ) -> dict[str, Any]:
     
@@ -95,6 +101,38 @@ def _get_kwargs(
         json_game_id = game_id
     params["game_id"] = json_game_id
 
+    json_study: None | str | Unset
+    if isinstance(study, Unset):
+        json_study = UNSET
+    else:
+        json_study = study
+    params["study"] = json_study
+
+    json_session: None | str | Unset
+    if isinstance(session, Unset):
+        json_session = UNSET
+    else:
+        json_session = session
+    params["session"] = json_session
+
+    params["include_excluded"] = include_excluded
+
+    json_excluded: bool | None | Unset
+    if isinstance(excluded, Unset):
+        json_excluded = UNSET
+    else:
+        json_excluded = excluded
+    params["excluded"] = json_excluded
+
+    json_quality: None | str | Unset
+    if isinstance(quality, Unset):
+        json_quality = UNSET
+    elif isinstance(quality, DemonstrationsListDemonstrationsQualityType0):
+        json_quality = quality.value
+    else:
+        json_quality = quality
+    params["quality"] = json_quality
+
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -117,6 +155,20 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
 
         return response_200
+
+    if response.status_code == 401:
+        response_401 = ErrorOut.from_dict(response.json())
+
+
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = ErrorOut.from_dict(response.json())
+
+
+
+        return response_403
 
     if response.status_code == 422:
         response_422 = ErrorOut.from_dict(response.json())
@@ -156,7 +208,7 @@ def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
 def sync_detailed(
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
     limit: int | Unset = 50,
     offset: int | Unset = 0,
     player: None | str | Unset = UNSET,
@@ -166,11 +218,17 @@ def sync_detailed(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
+    session: None | str | Unset = UNSET,
+    include_excluded: bool | Unset = False,
+    excluded: bool | None | Unset = UNSET,
+    quality: DemonstrationsListDemonstrationsQualityType0 | None | Unset = UNSET,
 
 ) -> Response[DemonstrationPage | ErrorOut]:
     """ List Demonstrations
 
-     Stored episodes matching the filters, oldest first, one page at a time.
+     Stored episodes matching the filters, oldest first, one page at a time (excluded ones only with
+    ``include_excluded`` or ``excluded=true``). Researcher token, or a session token with ``session=``.
 
     Args:
         limit (int | Unset):  Default: 50.
@@ -182,6 +240,12 @@ def sync_detailed(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
+        session (None | str | Unset): a session id
+        include_excluded (bool | Unset): list the excluded episodes too Default: False.
+        excluded (bool | None | Unset): only the excluded (true) or included (false)
+        quality (DemonstrationsListDemonstrationsQualityType0 | None | Unset): only this effective
+            quality; none: without one
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -202,6 +266,11 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
+session=session,
+include_excluded=include_excluded,
+excluded=excluded,
+quality=quality,
 
     )
 
@@ -213,7 +282,7 @@ game_id=game_id,
 
 def sync(
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
     limit: int | Unset = 50,
     offset: int | Unset = 0,
     player: None | str | Unset = UNSET,
@@ -223,11 +292,17 @@ def sync(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
+    session: None | str | Unset = UNSET,
+    include_excluded: bool | Unset = False,
+    excluded: bool | None | Unset = UNSET,
+    quality: DemonstrationsListDemonstrationsQualityType0 | None | Unset = UNSET,
 
 ) -> DemonstrationPage | ErrorOut | None:
     """ List Demonstrations
 
-     Stored episodes matching the filters, oldest first, one page at a time.
+     Stored episodes matching the filters, oldest first, one page at a time (excluded ones only with
+    ``include_excluded`` or ``excluded=true``). Researcher token, or a session token with ``session=``.
 
     Args:
         limit (int | Unset):  Default: 50.
@@ -239,6 +314,12 @@ def sync(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
+        session (None | str | Unset): a session id
+        include_excluded (bool | Unset): list the excluded episodes too Default: False.
+        excluded (bool | None | Unset): only the excluded (true) or included (false)
+        quality (DemonstrationsListDemonstrationsQualityType0 | None | Unset): only this effective
+            quality; none: without one
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -260,12 +341,17 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
+session=session,
+include_excluded=include_excluded,
+excluded=excluded,
+quality=quality,
 
     ).parsed
 
 async def asyncio_detailed(
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
     limit: int | Unset = 50,
     offset: int | Unset = 0,
     player: None | str | Unset = UNSET,
@@ -275,11 +361,17 @@ async def asyncio_detailed(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
+    session: None | str | Unset = UNSET,
+    include_excluded: bool | Unset = False,
+    excluded: bool | None | Unset = UNSET,
+    quality: DemonstrationsListDemonstrationsQualityType0 | None | Unset = UNSET,
 
 ) -> Response[DemonstrationPage | ErrorOut]:
     """ List Demonstrations
 
-     Stored episodes matching the filters, oldest first, one page at a time.
+     Stored episodes matching the filters, oldest first, one page at a time (excluded ones only with
+    ``include_excluded`` or ``excluded=true``). Researcher token, or a session token with ``session=``.
 
     Args:
         limit (int | Unset):  Default: 50.
@@ -291,6 +383,12 @@ async def asyncio_detailed(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
+        session (None | str | Unset): a session id
+        include_excluded (bool | Unset): list the excluded episodes too Default: False.
+        excluded (bool | None | Unset): only the excluded (true) or included (false)
+        quality (DemonstrationsListDemonstrationsQualityType0 | None | Unset): only this effective
+            quality; none: without one
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -311,6 +409,11 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
+session=session,
+include_excluded=include_excluded,
+excluded=excluded,
+quality=quality,
 
     )
 
@@ -322,7 +425,7 @@ game_id=game_id,
 
 async def asyncio(
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
     limit: int | Unset = 50,
     offset: int | Unset = 0,
     player: None | str | Unset = UNSET,
@@ -332,11 +435,17 @@ async def asyncio(
     until: datetime.datetime | None | Unset = UNSET,
     min_length: int | None | Unset = UNSET,
     game_id: None | str | Unset = UNSET,
+    study: None | str | Unset = UNSET,
+    session: None | str | Unset = UNSET,
+    include_excluded: bool | Unset = False,
+    excluded: bool | None | Unset = UNSET,
+    quality: DemonstrationsListDemonstrationsQualityType0 | None | Unset = UNSET,
 
 ) -> DemonstrationPage | ErrorOut | None:
     """ List Demonstrations
 
-     Stored episodes matching the filters, oldest first, one page at a time.
+     Stored episodes matching the filters, oldest first, one page at a time (excluded ones only with
+    ``include_excluded`` or ``excluded=true``). Researcher token, or a session token with ``session=``.
 
     Args:
         limit (int | Unset):  Default: 50.
@@ -348,6 +457,12 @@ async def asyncio(
         until (datetime.datetime | None | Unset): ISO 8601 date or date-time
         min_length (int | None | Unset):
         game_id (None | str | Unset):
+        study (None | str | Unset): a study's slug
+        session (None | str | Unset): a session id
+        include_excluded (bool | Unset): list the excluded episodes too Default: False.
+        excluded (bool | None | Unset): only the excluded (true) or included (false)
+        quality (DemonstrationsListDemonstrationsQualityType0 | None | Unset): only this effective
+            quality; none: without one
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -369,5 +484,10 @@ since=since,
 until=until,
 min_length=min_length,
 game_id=game_id,
+study=study,
+session=session,
+include_excluded=include_excluded,
+excluded=excluded,
+quality=quality,
 
     )).parsed

@@ -1,0 +1,10 @@
+from enum import StrEnum
+
+class DemonstrationsListDemonstrationsQualityType0(StrEnum):
+    GOOD = "good"
+    NONE = "none"
+    OK = "ok"
+    POOR = "poor"
+
+    def __str__(self) -> str:
+        return str(self.value)
