@@ -45,7 +45,8 @@ LAYERS = {
     "tools": _layer(
         "demoshape.tools",
         "core storage protocol jobs server",
-        "numpy httpx websockets orjson tqdm numba sqlalchemy distributed uvloop",
+        # playwright: the latency benchmark drives headless Chromium (imported inside it; the test extra has it)
+        "numpy httpx websockets orjson tqdm numba sqlalchemy distributed uvloop playwright",
     ),
     "cli": _layer("demoshape.cli", "core storage presentation protocol jobs server tools", None),
     "package": _layer("demoshape", "", ""),

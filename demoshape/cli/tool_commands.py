@@ -44,12 +44,18 @@ def add_commands(sub: argparse._SubParsersAction[Any]) -> None:
     p.set_defaults(run=_verify)
 
     b = sub.add_parser("bench", help="throughput of the learning kernel and visit counting, or of the server")
-    b.add_argument("what", nargs="?", choices=("core", "server", "sweep"), default="core")
+    b.add_argument("what", nargs="?", choices=("core", "server", "sweep", "latency"), default="core")
     b.add_argument("--cells", type=int, default=6, help="bench sweep: cells (fig3 studies) to run each way")
     b.add_argument("--json", action="store_true", help="print one JSON document")
     b.add_argument("--server", help="bench server: URL of a running server (default: start one)")
     b.add_argument("--bots", type=int, default=500, help="bench server: concurrent bot games")
     b.add_argument("--seconds", type=float, default=20.0, help="bench server: duration")
+    b.add_argument("--delays", default="0,25,50,100,150", help="bench latency: one-way delays, ms")
+    b.add_argument("--jitter", type=float, default=10.0, help="bench latency: +- jitter of the jittered rows, ms")
+    b.add_argument("--jitter-at", default="50,100", help="bench latency: delays also run with jitter ('' none)")
+    b.add_argument("--games", type=int, default=2, help="bench latency: games per delay")
+    b.add_argument("--tubes", type=int, default=6, help="bench latency: tubes the controller passes per game")
+    b.add_argument("--min-play", type=float, default=20.0, help="bench latency: seconds of play per delay, at least")
     b.set_defaults(run=_bench)
 
 
@@ -85,6 +91,8 @@ def _verify(args: argparse.Namespace) -> int:
 
 
 def _bench(args: argparse.Namespace) -> int:
+    if args.what == "latency":
+        return _bench_latency(args)
     if args.what == "sweep":
         return _bench_sweep(args)
     if args.what == "server":
@@ -147,3 +155,28 @@ def _bench_sweep(args: argparse.Namespace) -> int:
         f"{f['dask_vs_local']:.2f}x the local time; same numbers)"
     )
     return 0
+
+
+def _bench_latency(args: argparse.Namespace) -> int:
+    from demoshape.tools.latency_bench import Plan, default_delays, run_latency_bench
+
+    try:
+        delays = [float(d) for d in args.delays.split(",") if d.strip()]
+        jitter_at = [float(d) for d in args.jitter_at.split(",") if d.strip()]
+    except ValueError:
+        print("demoshape: --delays and --jitter-at take comma-separated milliseconds", file=sys.stderr)
+        return 2
+    if (
+        not delays
+        or min(delays + jitter_at) < 0
+        or args.jitter < 0
+        or args.games < 1
+        or args.tubes < 1
+        or args.min_play < 0
+    ):
+        print("demoshape: delays and jitter >= 0 ms, --games and --tubes >= 1", file=sys.stderr)
+        return 2
+    plan = Plan(
+        default_delays(delays, args.jitter, jitter_at), games=args.games, tubes=args.tubes, min_play_s=args.min_play
+    )
+    return run_latency_bench(plan, args.server, args.json)

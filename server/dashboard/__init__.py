@@ -11,7 +11,7 @@ from __future__ import annotations
 from fastapi import APIRouter
 
 from demoshape.server.api.deps import Researcher
-from demoshape.server.dashboard import figure_routes, lists
+from demoshape.server.dashboard import figure_routes, lists, replay
 from demoshape.server.dashboard.static import router
 from demoshape.server.errors import responses
 
@@ -19,5 +19,6 @@ api = APIRouter(prefix="/api", tags=["dashboard"], dependencies=[Researcher], re
 """Figures and the small lists the dashboard pages need."""
 api.include_router(lists.router)
 api.include_router(figure_routes.router)
+api.include_router(replay.router)
 
 __all__ = ["api", "router"]
