@@ -40,6 +40,7 @@ class ReplayOut(BaseModel):
     source: Source
     seed: int
     physics: dict[str, Number]
+    """Every constant (today's default for any the stored game lacks, as replay fills them)."""
     flap_ticks: list[int]
     n_ticks: int
     status: str
@@ -58,14 +59,15 @@ class ReplayOut(BaseModel):
 def replay(game_id: Id, db: DbDep) -> dict[str, Any]:
     g = get_or_404(db, GameRecord, game_id, "game", shown=None)
     player = db.get(Player, g.player_id)
-    space = source_agent_space(Physics.from_dict(g.physics))
+    physics = Physics.from_dict(g.physics)
+    space = source_agent_space(physics)
     episodes = sorted(g.episodes, key=lambda e: e.index)
     return {
         "game_id": g.id,
         "player": player.name if player else "",
         "source": g.source,
         "seed": g.seed,
-        "physics": g.physics,
+        "physics": physics.to_dict(),
         "flap_ticks": g.flap_ticks,
         "n_ticks": g.n_ticks,
         "status": g.status,

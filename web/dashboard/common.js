@@ -5,6 +5,7 @@ const TOKEN_KEY = "demoshape.researcherToken";
 const PAGES = [
   ["index.html", "Overview"],
   ["demos.html", "Demonstrations"],
+  ["player.html", "Episode player"],
   ["analyses.html", "Analyses"],
   ["runs.html", "Runs"],
   ["compare.html", "Compare"],

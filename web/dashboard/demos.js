@@ -32,7 +32,7 @@ async function loadPlayers() {
     const names = [...new Set(doc.items.map((p) => p.player))];
     const keep = player.value;
     player.replaceChildren(el("option", { value: "" }, "all players"),
-      names.map((n) => el("option", { value: n, selected: n === keep }, n)));
+      ...names.map((n) => el("option", { value: n, selected: n === keep }, n)));
   } catch { /* the banner says why */ }
 }
 
@@ -42,7 +42,7 @@ async function loadList() {
     const total = (await api(`/api/demonstrations${qs(f)}`)).total;
     const page_ = await api(`/api/demonstrations${qs({ ...f, limit: 25, offset: Math.max(0, total - 25) })}`);
     const rows = page_.items.reverse().map((d) => [
-      el("code", {}, d.episode_id), d.player, d.source, d.success ? "yes" : "no", fmt(d.length), when(d.created_at)]);
+      el("a", { href: `player.html#episode=${encodeURIComponent(d.episode_id)}` }, el("code", {}, d.episode_id)), d.player, d.source, d.success ? "yes" : "no", fmt(d.length), when(d.created_at)]);
     listBody.replaceChildren(el("p", { class: "muted" }, `${fmt(total)} matching episodes; the latest 25:`),
       table(["episode", "player", "source", "success", "ticks", "recorded"], rows));
   } catch (err) {
