@@ -70,11 +70,12 @@ function replayAll(doc, ms) {
     return { ...replay(doc.physics, ms, doc.flap_ticks, doc.n_ticks), limit: doc.n_ticks, note: "" };
   } catch (err) {
     const known = doc.episodes.filter((e) => e.index < ms.length);
-    const last = known.length ? known[known.length - 1].trajectory.t : [0];
+    const why = `${err.message} (no stored episode gives it)`;
+    if (!known.length) return { episodes: [], limit: -1, note: `cannot replay this game: ${why}` };
+    const last = known[known.length - 1].trajectory.t;
     const limit = Math.max(0, last[last.length - 1] - 1);
-    const flaps = doc.flap_ticks.filter((t) => t < limit);
-    const r = replay(doc.physics, ms, flaps, limit);
-    return { ...r, limit, note: `replayed up to tick ${limit} only: ${err.message} (no stored episode gives it)` };
+    const r = replay(doc.physics, ms, doc.flap_ticks.filter((t) => t < limit), limit);
+    return { ...r, limit, note: `replayed up to tick ${limit} only: ${why}` };
   }
 }
 
