@@ -15,6 +15,7 @@ import pytest
 
 from demoshape.tools.delay_proxy import Delay, DelayProxy, round_trip_ms
 from demoshape.tools.latency_bench import Plan, run_latency_bench
+from demoshape.tools.latency_figures import Condition, table
 from tests.support.live import LiveServer
 
 
@@ -81,3 +82,14 @@ def test_a_tiny_run_reports_every_row(capsys: pytest.CaptureFixture[str]) -> Non
     assert row["rtt_ms"] >= 60.0
     assert row["games"] == 1 and row["frames_compared"] > 0 and row["episodes_complete"] >= 1
     assert row["latency_samples"] >= 1 and row["latency_p50_ms"] > 0
+
+
+def test_the_table_has_a_row_per_condition_with_ratios_against_d0() -> None:
+    rows = [Condition("0 ms", 0, 0, latencies_ms=[50.0, 60.0], complete=4, successes=4),
+            Condition("100 ms", 100, 0, latencies_ms=[250.0, 260.0], complete=4, successes=2, mispredictions=3,
+                      flaps=300),
+            Condition("100 ms +-10", 100, 10)]  # fmt: skip
+    lines = table(rows).splitlines()
+    assert len(lines) == 2 + 3
+    assert "| 100 ms | n/a | 255 / 260 (4.64x / 4.36x) | 2 | 50 % of 4 (0.50x) | 10.0 |" in lines[3]
+    assert lines[4].startswith("| 100 ms +-10 |") and "n/a / n/a" in lines[4]
