@@ -98,6 +98,7 @@ def run_condition(browser: Any, server_url: str, server_port: int, delay: Delay,
         try:
             context.add_init_script(path=str(PROBE))
             page = context.new_page()
+            page.on("pageerror", lambda exc: c.errors.append(f"page error: {exc}"))
             page.goto(proxy.url + "/")
             page.fill("#name-input", f"latency-{uuid.uuid4().hex[:8]}")
             page.check("#consent-input")
