@@ -140,6 +140,9 @@ class GameRecord(Base):
     """One of :class:`EndReason` once the game ended."""
     started_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
     ended_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True))
+    meta: Mapped[dict[str, Any] | None] = mapped_column(JSON, nullable=True)
+    """How the game was played: the protocol, its window, late flaps and rewinds, the client's prediction
+    counts (``docs/protocol.md``); null for games before protocol v2."""
 
     player: Mapped[Player] = relationship()
     episodes: Mapped[list[EpisodeRecord]] = relationship(

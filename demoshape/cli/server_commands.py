@@ -57,16 +57,30 @@ def _serve(args: argparse.Namespace) -> int:
 
     settings = settings_from(args)
     app = create_app(settings)
-    uvicorn.run(
+
+    class PlayServer(uvicorn.Server):
+        """Ends the live games and closes the play sockets as ``docs/protocol.md`` says (``over`` with
+        ``server_stopped``, then 1001) before uvicorn drops the connections itself (with 1012)."""
+
+        async def shutdown(self, sockets: Any = None) -> None:
+            hub = getattr(app.state, "hub", None)
+            if hub is not None:
+                await hub.close_sockets()
+            await super().shutdown(sockets)
+
+    config = uvicorn.Config(
         app,
         host=args.host,
         port=args.port,
         log_level=args.log_level,
         ws="websockets-sansio",
-        ws_max_size=settings.max_message_bytes,
+        # The app itself refuses frames over the limit, with the documented message_too_big error; the WebSocket
+        # layer only cuts what is far bigger (with a bare 1009).
+        ws_max_size=max(64 * 1024, 16 * settings.max_message_bytes),
         lifespan="on",
         access_log=False,
     )
+    PlayServer(config).run()
     return 0
 
 

@@ -1,7 +1,8 @@
 """The demonstrator as a protocol client: the reference client of ``docs/protocol.md`` and the load generator.
 
 It builds its :class:`~demoshape.core.demonstrator.View` only from what the server sends (the state and the next
-tube's window), decides one bit per received state and sends ``flap`` when it wants one. Many bots run in one
+tube's window), decides one bit per received state and sends ``flap`` stamped with that state's tick when it wants
+one (so the server applies it at that tick even if it arrives a tick or two late). Many bots run in one
 asyncio process, each on its own socket; all share one session (source ``bot``). It talks through
 :mod:`demoshape.tools.play_client`, like the load bots and the tests.
 """
@@ -37,7 +38,8 @@ class GameLog:
     stored: list[str] = field(default_factory=list)
     """Episode ids the server acknowledged as committed."""
     states: list[tuple[int, float, float]] = field(default_factory=list)
-    """(t, y, v) of every state received, when ``keep_states``."""
+    """(t, y, v) of every state received that the server sent knowing every flap sent before it (its ``a``), when
+    ``keep_states``: a state sent before a late flap arrived is superseded once the server applies the flap."""
     reason: str | None = None
 
     def tick_rate(self) -> float | None:
@@ -103,7 +105,6 @@ async def _one_bot(
 ) -> None:
     if delay:
         await asyncio.sleep(delay)
-    flap_msg = protocol.FLAP
     async with await connect(url) as ws:
         hello = await recv(ws)
         if hello.get("type") != "hello":
@@ -118,7 +119,7 @@ async def _one_bot(
             while msg.get("type") in ("stored", "error", "pong"):  # acks, or a late flap of the last game
                 if msg["type"] == "stored":
                     _ack(msg, logs, pending_acks)
-                elif msg["error"]["code"] != protocol.NO_GAME:
+                elif msg["error"]["code"] not in (protocol.NO_GAME, protocol.FLAP_IGNORED):
                     summary.errors.append(f"{msg['error']['code']}: {msg['error']['message']}")
                 msg = await recv(ws)
             if msg.get("type") != "game":
@@ -132,9 +133,11 @@ async def _one_bot(
             tube = 0
             middle = msg["tubes"][0][2]
             sent_at = 0.0
+            sent_stamp = stamp = -1
             if player.decide(View(y=st["y"], v=st["v"], window_middle=middle, tube=tube)):
                 sent_at = time.perf_counter()
-                await ws.send(flap_msg)
+                sent_stamp = stamp = st["t"]
+                await ws.send(protocol.flap(stamp))
             while True:
                 raw = await ws.recv()
                 now = time.perf_counter()
@@ -145,9 +148,9 @@ async def _one_bot(
                         log.first = now
                     log.ticks += 1
                     log.last = now
-                    if keep_states:
+                    if keep_states and msg["a"] >= stamp:
                         log.states.append((msg["t"], msg["y"], msg["v"]))
-                    if msg["f"] and sent_at:
+                    if sent_at and msg["a"] >= sent_stamp:  # the first state that includes the flap
                         summary.latencies.append(now - sent_at)
                         summary.latency_at.append(now)
                         sent_at = 0.0
@@ -164,20 +167,23 @@ async def _one_bot(
                         await ws.send(protocol.END)
                         continue
                     if player.decide(View(y=msg["y"], v=msg["v"], window_middle=msg["m"], tube=msg["k"])):
+                        stamp = msg["t"]
                         if not sent_at:
                             sent_at = time.perf_counter()
-                        await ws.send(flap_msg)
+                            sent_stamp = stamp
+                        await ws.send(protocol.flap(stamp))
                 elif kind == "over":
                     log.reason = msg["reason"]
-                    if msg["reason"] != "crashed":  # the episode in flight was cut and stored as incomplete
-                        eid = protocol.episode_id(log.game_id, msg["episodes"] - 1)
+                    for i in range(msg["episodes"]):  # every final episode, also those no state named
+                        eid = protocol.episode_id(log.game_id, i)
                         if eid not in log.finished:
                             log.finished.append(eid)
-                            pending_acks.add(eid)
+                            if eid not in log.stored:
+                                pending_acks.add(eid)
                     break
                 elif kind == "stored":
                     _ack(msg, logs, pending_acks)
-                elif kind == "error" and msg["error"]["code"] != protocol.NO_GAME:
+                elif kind == "error" and msg["error"]["code"] not in (protocol.NO_GAME, protocol.FLAP_IGNORED):
                     summary.errors.append(f"{msg['error']['code']}: {msg['error']['message']}")
         end = time.monotonic() + ack_timeout
         while pending_acks and time.monotonic() < end:

@@ -8,7 +8,7 @@ connection cut mid-episode) and *reconnect* (a normal close mid-episode, then a 
 
 The bots are raw sockets (:func:`~demoshape.tools.play_client.open_raw`) in one uvloop process: a state costs a
 bot a few microseconds (one frame parse, one :func:`demoshape.protocol.parse`, one decision of the
-:class:`~demoshape.core.demonstrator.Demonstrator`; the ``flap`` frame is pre-built).
+:class:`~demoshape.core.demonstrator.Demonstrator`; a ``flap`` is stamped with the tick of the state it answers).
 """
 
 from __future__ import annotations
@@ -24,10 +24,12 @@ from typing import Any
 from demoshape import protocol
 from demoshape.core.demonstrator import Demonstrator, Skill, View
 from demoshape.core.flappy import Physics
-from demoshape.tools.play_client import END_FRAME, FLAP_FRAME, START_FRAME, create_session, open_raw, play_url
+from demoshape.tools.play_client import END_FRAME, START_FRAME, create_session, flap_frame, open_raw, play_url
 from demoshape.tools.wsclient import OP_BINARY, RawSocket, frame
 
 FAULTS = ("flood", "garbage", "drop", "reconnect")
+FLOOD_FRAME = frame(protocol.FLAP.encode())
+"""What a flooding bot sends: the same (unstamped) flap, again and again."""
 GARBAGE = [b"{not json", b'{"type":"fly"}', b"[1,2,3]", b'{"type":7}', b'"\\ud800"', b"\xff\xfe\x00"]
 
 
@@ -67,6 +69,7 @@ class Bot:
         self.first = 0.0
         self.last = 0.0
         self.sent_at = 0.0
+        self.sent_stamp = 0
         self.over: asyncio.Future[str] | None = None
         self.pending: set[str] = set()
         self.acks_done: asyncio.Future[None] | None = None
@@ -84,7 +87,7 @@ class Bot:
                 self.first = now
             self.ticks += 1
             self.last = now
-            if msg["f"] and self.sent_at:
+            if self.sent_at and msg["a"] >= self.sent_stamp:  # the state that includes the flap
                 if now >= self.steady:
                     self.tally.latencies.append(now - self.sent_at)
                 self.sent_at = 0.0
@@ -99,7 +102,8 @@ class Bot:
             if self.player.decide(View(y=msg["y"], v=msg["v"], window_middle=msg["m"], tube=msg["k"])):
                 if not self.sent_at:
                     self.sent_at = now
-                self.sock.send_frame(FLAP_FRAME)
+                    self.sent_stamp = msg["t"]
+                self.sock.send_frame(flap_frame(msg["t"]))
             return
         msg = protocol.parse(raw)
         kind = msg["type"]
@@ -111,10 +115,12 @@ class Bot:
             self.ticks = 0
             self.tally.games += 1
         elif kind == "over":
-            if msg["reason"] == "ended":
-                eid = protocol.episode_id(msg["game_id"], msg["episodes"] - 1)
-                self.tally.finished.add(eid)
-                self.pending.add(eid)
+            for i in range(msg["episodes"]):  # every final episode of the game, also those no state named
+                eid = protocol.episode_id(msg["game_id"], i)
+                if eid not in self.tally.finished:
+                    self.tally.finished.add(eid)
+                    if eid not in self.tally.acked:
+                        self.pending.add(eid)
             if self.ticks >= 60 and self.last > self.first and self.first >= self.rates_from:
                 self.tally.rates.append((self.ticks - 1) / (self.last - self.first))
             if self.over is not None and not self.over.done():
@@ -127,11 +133,18 @@ class Bot:
         elif kind == "error":
             code = msg["error"]["code"]
             expected = (
-                (protocol.NO_GAME,)
+                (protocol.NO_GAME, protocol.FLAP_IGNORED)
                 if self.fault_rng is None
-                else (protocol.NO_GAME, protocol.BAD_JSON, protocol.BAD_MESSAGE, protocol.UNKNOWN_TYPE, protocol.FLOOD)
+                else (
+                    protocol.NO_GAME,
+                    protocol.FLAP_IGNORED,
+                    protocol.BAD_JSON,
+                    protocol.BAD_MESSAGE,
+                    protocol.UNKNOWN_TYPE,
+                    protocol.FLOOD,
+                )
             )
-            if code not in expected:  # no_game: a flap or end that crossed the crash on the wire
+            if code not in expected:  # no_game, flap_ignored: a flap or end that crossed the crash on the wire
                 self.tally.errors.append(f"{code}: {msg['error']['message']}")
 
     # --- play -------------------------------------------------------------------------------------------
@@ -199,7 +212,7 @@ class Bot:
             await asyncio.sleep(rng.uniform(0.5, 4.0))
             if fault == "flood":
                 for _ in range(200):
-                    sock.send_frame(FLAP_FRAME)
+                    sock.send_frame(FLOOD_FRAME)
                 code = await asyncio.wait_for(sock.closed, 10)
                 self._closed(f"flood -> {code}")
                 if code != protocol.CLOSE_FLOOD:

@@ -4,8 +4,9 @@ tests play through it.
 
 Two transports, one protocol. ``websockets`` (:func:`connect`, :func:`recv`, :func:`recv_type`,
 :func:`open_game`): awaiting one message at a time, for the reference bot and the tests. The raw socket of
-:mod:`.wsclient` (:func:`open_raw`): a callback per message and pre-built frames (:data:`FLAP_FRAME`...),
-a few microseconds per state, so that one process carries hundreds of load bots.
+:mod:`.wsclient` (:func:`open_raw`): a callback per message and pre-built frames (:data:`START_FRAME`...; a
+stamped flap is built per tick, :func:`flap_frame`), a few microseconds per state, so that one process carries
+hundreds of load bots.
 """
 
 from __future__ import annotations
@@ -33,8 +34,9 @@ def ws_url(server: str) -> str:
 
 
 def play_url(server: str, session: dict[str, Any]) -> str:
-    """The play socket's address for a session (the answer of ``POST /api/sessions``)."""
-    return f"{ws_url(server)}?session={session['session_id']}&token={session['token']}"
+    """The play socket's address for a session (the answer of ``POST /api/sessions``), at this protocol's
+    version."""
+    return f"{ws_url(server)}?v={protocol.VERSION}&session={session['session_id']}&token={session['token']}"
 
 
 async def create_session(server: str, player: str, source: str = "bot") -> dict[str, Any]:
@@ -80,9 +82,13 @@ async def open_game(url: str) -> tuple[ClientConnection, Message]:
 # --- the raw socket: a callback per message ---------------------------------------------------------------
 
 START_FRAME = frame(protocol.START.encode())
-FLAP_FRAME = frame(protocol.FLAP.encode())
 END_FRAME = frame(protocol.END.encode())
 """Client frames that never change, built (and masked) once."""
+
+
+def flap_frame(t: int) -> bytes:
+    """A flap stamped with the tick ``t`` of the state the bot reacted to (a masked frame)."""
+    return frame(protocol.flap(t).encode())
 
 
 async def open_raw(url: str, on_frame: Callable[[bytes], None], timeout: float = 60.0) -> RawSocket:

@@ -1,10 +1,10 @@
 """The server benchmark: K bots for T seconds against a server on loopback.
 
 Reports the tick rate each game achieved (states received per second), the flap-to-state latency (from sending
-``flap`` to receiving the state whose ``f`` is 1) and whether every finished episode is in the database. The
-bots run in one or two worker processes (``python -m demoshape.tools.server_bench --worker``) so that the load
-generator is not the bottleneck; without ``--server`` a server is started in a subprocess on a free port with a
-temporary SQLite database.
+a stamped ``flap`` to receiving the first state whose ``a`` acknowledges it) and whether every finished episode is
+in the database. The bots run in one or two worker processes (``python -m demoshape.tools.server_bench --worker``)
+so that the load generator is not the bottleneck; without ``--server`` a server is started in a subprocess on a
+free port with a temporary SQLite database.
 """
 
 from __future__ import annotations

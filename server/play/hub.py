@@ -29,6 +29,7 @@ from demoshape import protocol
 from demoshape.core.analysis import source_agent_space
 from demoshape.core.flappy import Episode, Game, Physics
 from demoshape.protocol import OverReason
+from demoshape.server.play.live import LiveGame
 from demoshape.server.settings import Settings
 from demoshape.server.writer import Writer
 from demoshape.storage import data
@@ -51,20 +52,6 @@ class SessionInfo:
     player: str
     source: str
     token_hash: str
-
-
-class LiveGame:
-    __slots__ = ("conn", "episodes", "game", "game_id", "paused", "paused_at", "successes", "want_flap")
-
-    def __init__(self, conn: Connection, game: Game, game_id: str) -> None:
-        self.conn = conn
-        self.game = game
-        self.game_id = game_id
-        self.want_flap = False
-        self.episodes = 0
-        self.successes = 0
-        self.paused = False
-        self.paused_at = 0.0
 
 
 class Connection:
@@ -126,13 +113,20 @@ class Hub:
         self.writer.start()
         self._task = asyncio.get_running_loop().create_task(self.run(), name="demoshape-ticker")
 
-    async def stop(self) -> None:
+    async def close_sockets(self) -> None:
+        """The server is going away: every live game ends as ``server_stopped`` (its player gets the ``over``),
+        then every play socket is closed with 1001. Run before the web server drops the connections (it would
+        close them with 1012 and the games would end as ``disconnected``)."""
         for lg in list(self.games.values()):
-            self.end_game(lg, OverReason.SERVER_STOPPED)
-        self._flush_acks_nowait()
+            await lg.conn.send(self.end_game(lg, OverReason.SERVER_STOPPED))
         for conn in list(self.connections):
             with contextlib.suppress(Exception):
                 await conn.ws.close(protocol.CLOSE_GOING_AWAY)
+            conn.closed = True
+
+    async def stop(self) -> None:
+        await self.close_sockets()
+        self._flush_acks_nowait()
         if self._task is not None:
             self._task.cancel()
             with contextlib.suppress(asyncio.CancelledError):
@@ -203,29 +197,42 @@ class Hub:
         for lg in list(self.games.values()):
             if lg.paused:
                 continue
-            flap = lg.want_flap
-            lg.want_flap = False
             g = lg.game
-            res = g.tick(flap)
-            s = res.state
-            ep = tube = None
-            if res.finished is not None:
-                e = res.finished
-                ep = (e.index, e.success)
-                if res.game_over:
-                    self._store(lg, e, status=GameStatus.OVER, reason=OverReason.CRASHED)
-                else:
-                    self._store(lg, e)
-                    k = g.tube + TUBES_AHEAD - 1
+            if g.over:  # crashed, not final yet: only the clock runs (a late flap may still undo the crash)
+                lg.now += 1
+                final, crash_final = self._finalize(lg)
+            else:
+                flap = lg.flap_due()
+                s, _ = lg.step(flap)
+                lg.now += 1
+                final, crash_final = self._finalize(lg)
+                ep = None if final is None else (final.index, final.success)
+                tube = None
+                if lg.tube_due is not None:
+                    k = lg.tube_due
+                    lg.tube_due = None
                     tube = (k, g.course.right_edge(k), g.course.window_middle(k))
-            m = g.course.window_middle(g.tube)
-            out.append((lg.conn, state_frame(s.t, s.x, s.y, s.v, g.tube, m, flap, ep, tube, res.game_over)))
-            if res.game_over:
+                m = g.course.window_middle(g.tube)
+                text = state_frame(s.t, s.x, s.y, s.v, g.tube, m, flap, ep, tube, g.over, lg.last_stamp)
+                out.append((lg.conn, text))
+            if crash_final:
                 out.append((lg.conn, self.over(lg, OverReason.CRASHED)))
-            elif s.t >= max_ticks:
+            elif lg.now >= max_ticks:
                 out.append((lg.conn, self.end_game(lg, OverReason.TICK_LIMIT)))
         for conn, text in out:
             await conn.send(text)
+
+    def _finalize(self, lg: LiveGame) -> tuple[Episode | None, bool]:
+        """Stores the episodes that became final on this tick; the last of them, and whether it was the crash
+        (then the game is over)."""
+        last = None
+        while (e := lg.final()) is not None:
+            last = e
+            if lg.game.over and e is lg.game.current:
+                self._store(lg, e, status=GameStatus.OVER, reason=OverReason.CRASHED)
+                return e, True
+            self._store(lg, e)
+        return last, False
 
     async def _flush_acks(self) -> None:
         acks = self._acks
@@ -272,7 +279,7 @@ class Hub:
     def new_game(self, conn: Connection) -> LiveGame:
         game_id = uuid.uuid4().hex
         seed = secrets.randbits(63)
-        lg = LiveGame(conn, Game(seed, self.physics), game_id)
+        lg = LiveGame(conn, Game(seed, self.physics), game_id, revealed=TUBES_AHEAD - 1)
         info = conn.session
         self.writer.submit(
             data.NewGame(
@@ -297,21 +304,24 @@ class Hub:
         )
 
     def _store(self, lg: LiveGame, e: Episode, status: str | None = None, reason: str | None = None) -> None:
+        """Hands a final episode to the writer, with the input log up to its end (never rewritten: nothing
+        before a final episode's end can change)."""
         self.episodes_finished += 1
         lg.episodes += 1
         lg.successes += e.success
-        # The server keeps no history: the finished episode now belongs to the writer. Dropping it from the
-        # game keeps memory flat and the garbage collector's passes short however long a game lasts.
-        lg.game.episodes.clear()
         game_id = lg.game_id
-        flaps = list(lg.game.flap_ticks)
-        n_ticks = lg.game.state.t
+        end = e.t[-1]
         ack = protocol.stored_frame(
             game_id, data.episode_id(game_id, e.index), e.index, e.success, e.complete, e.length
         )
-
         record = data.FinishedEpisode(
-            game_id=game_id, episode=e, flap_ticks=flaps, n_ticks=n_ticks, status=status, end_reason=reason
+            game_id=game_id,
+            episode=e,
+            flap_ticks=lg.log_until(end),
+            n_ticks=end,
+            status=status,
+            end_reason=reason,
+            meta=lg.meta() if status else None,
         )
         self.writer.submit(record, ack=(lg.conn, ack))
 
@@ -323,8 +333,17 @@ class Hub:
         return protocol.over_frame(lg.game_id, reason, lg.game.state.t, lg.episodes, lg.successes)
 
     def end_game(self, lg: LiveGame, reason: str) -> str:
-        """Ends a game from outside: the episode in flight is stored as incomplete and unsuccessful."""
-        e = lg.game.abandon()
-        if e is not None:
-            self._store(lg, e, status=GameStatus.ENDED, reason=reason)
+        """Ends a game from outside: every pending episode is final now (no flap can come any more); the episode
+        in flight is stored as incomplete and unsuccessful. A crash not yet final is final now (``crashed``)."""
+        g = lg.game
+        while lg.pending:
+            e = lg.pending.popleft()
+            if g.over and e is g.current:
+                self._store(lg, e, status=GameStatus.OVER, reason=OverReason.CRASHED)
+                return self.over(lg, OverReason.CRASHED)
+            self._store(lg, e)
+        cut = g.abandon()
+        if cut is not None:
+            g.episodes.clear()
+            self._store(lg, cut, status=GameStatus.ENDED, reason=reason)
         return self.over(lg, reason)

@@ -69,6 +69,15 @@ async def serve_socket(hub: Hub, ws: WebSocket) -> None:
             f"the token belongs to another session than {wanted!r}",
         )
         return
+    if ws.query_params.get("v") != str(protocol.VERSION):
+        await _refuse(
+            ws,
+            protocol.CLOSE_UPGRADE_REQUIRED,
+            protocol.UNSUPPORTED_VERSION,
+            f"this server speaks play protocol v{protocol.VERSION}: connect with ?v={protocol.VERSION} and stamp "
+            "every flap with its tick (docs/protocol.md)",
+        )
+        return
     settings = hub.settings
     rate = settings.max_messages_per_second
     conn = Connection(ws, info, rate)

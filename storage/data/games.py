@@ -70,6 +70,8 @@ class FinishedEpisode:
     n_ticks: int
     status: str | None = None
     end_reason: str | None = None
+    meta: dict[str, Any] | None = None
+    """How the game was played (``games.meta``), written with the game's end (``status``)."""
 
 
 def write_batch(db: Session, games: Sequence[NewGame], episodes: Sequence[FinishedEpisode]) -> None:
@@ -121,7 +123,15 @@ def write_batch(db: Session, games: Sequence[NewGame], episodes: Sequence[Finish
     table = _table(GameRecord)
     going = [{"gid": f.game_id, "flaps": f.flap_ticks, "n": f.n_ticks} for f in latest.values() if not f.status]
     ended = [
-        {"gid": f.game_id, "flaps": f.flap_ticks, "n": f.n_ticks, "st": f.status, "why": f.end_reason, "at": now}
+        {
+            "gid": f.game_id,
+            "flaps": f.flap_ticks,
+            "n": f.n_ticks,
+            "st": f.status,
+            "why": f.end_reason,
+            "at": now,
+            "meta": f.meta,
+        }
         for f in latest.values()
         if f.status
     ]
@@ -142,6 +152,7 @@ def write_batch(db: Session, games: Sequence[NewGame], episodes: Sequence[Finish
                 status=bindparam("st"),
                 end_reason=bindparam("why"),
                 ended_at=bindparam("at"),
+                meta=bindparam("meta"),
             ),
             ended,
         )

@@ -60,7 +60,7 @@ def new_session(client: TestClient, player: str = "tester", source: str = "human
 
 
 def play_path(session: dict[str, Any]) -> str:
-    return f"/api/play?session={session['session_id']}&token={session['token']}"
+    return f"/api/play?v=2&session={session['session_id']}&token={session['token']}"
 
 
 def error(code: str, message: str, **extra: Any) -> dict[str, Any]:

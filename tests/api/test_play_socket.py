@@ -7,6 +7,7 @@ timing. Only the successes need the flaps in time, and at 60 ticks per second a 
 
 from __future__ import annotations
 
+import time
 from typing import Any
 
 import pytest
@@ -18,6 +19,7 @@ from tests.api.conftest import TICK_RATE, TestClient, new_session, open_client, 
 
 PHYSICS = Physics(tick_rate=TICK_RATE)
 TUBES_AHEAD = 3
+W = 12
 PERFECT = Skill(skill=1.0, miss=0.0, spurious=0.0)
 HEX32 = set("0123456789abcdef")
 
@@ -46,13 +48,21 @@ def test_hello_names_the_session_physics_beacons_and_limits(client: TestClient) 
             },
             "beacons": [[51.0, -46.0], [3.0, -97.0], [65.0, 83.0], [49.0, 46.0], [1.0, 0.0]],
             "limits": {"max_message_bytes": 1024, "max_messages_per_second": 60.0},
+            "protocol": 2,
+            "window": W,
+            "ahead": 2,
         }
         ws.send_text('{"type":"ping","id":7}')
         assert ws.receive_json() == {"type": "pong", "id": 7, "t": None}
         ws.send_text('{"type":"ping","id":"x","extra":[1]}')
         assert ws.receive_json() == {"type": "pong", "id": "x", "t": None}
-        ws.send_text('{"type":"ping","id":[1]}')
-        assert ws.receive_json() == {"type": "pong", "id": None, "t": None}
+        ws.send_text('{"type":"ping","id":9007199254740991}')
+        assert ws.receive_json() == {"type": "pong", "id": 2**53 - 1, "t": None}
+        for bad in ("[1]", "18446744073709551616", "123456789012345678901234567890", "1.5", "true"):
+            ws.send_text(f'{{"type":"ping","id":{bad}}}')  # no JSON reader gives these back exactly: refused
+            assert ws.receive_json() == socket_error(
+                "bad_ping_id", "a ping id is a string or an integer within +-9007199254740991"
+            )
 
 
 class Mirror:
@@ -61,9 +71,14 @@ class Mirror:
     def __init__(self, frame: dict[str, Any]) -> None:
         self.game_id: str = frame["game_id"]
         self.game = Game(frame["seed"], Physics.from_dict(frame["physics"]))
+        self.ended: list[Any] = []
+        """Finished episodes not yet final: an ``ep`` comes W ticks after the episode's end."""
+        self.a = -1
 
-    def state_frame(self, flap: bool) -> dict[str, Any]:
+    def state_frame(self, flap: bool, stamp: int | None = None) -> dict[str, Any]:
         """The ``state`` frame ``docs/protocol.md`` promises after one more tick with this flap bit."""
+        if stamp is not None:
+            self.a = stamp
         g = self.game
         res = g.tick(flap)
         s = res.state
@@ -76,12 +91,16 @@ class Mirror:
             "k": g.tube,
             "m": g.course.window_middle(g.tube),
             "f": int(flap),
+            "a": self.a,
         }
         if res.finished is not None:
-            frame["ep"] = [res.finished.index, res.finished.success]
+            self.ended.append(res.finished)
             if not res.game_over:
                 k = g.tube + TUBES_AHEAD - 1
                 frame["tube"] = [k, g.course.right_edge(k), g.course.window_middle(k)]
+        if self.ended and self.ended[0].t[-1] + W <= s.t:
+            e = self.ended.pop(0)
+            frame["ep"] = [e.index, e.success]
         if res.game_over:
             frame["over"] = "crashed"
         return frame
@@ -123,6 +142,7 @@ def _game_frame_of(frame: dict[str, Any]) -> dict[str, Any]:
         "tick_rate": TICK_RATE,
         "tubes": [[k, course.right_edge(k), course.window_middle(k)] for k in range(TUBES_AHEAD)],
         "state": {"t": 0, "x": 0.0, "y": 100.0, "v": 0.0},
+        "window": W,
     }
 
 
@@ -140,6 +160,8 @@ def test_a_game_played_frame_by_frame_equals_its_replay_and_is_stored(client: Te
         states: list[dict[str, Any]] = []
         stored: list[dict[str, Any]] = []
         ended = False
+        # unstamped flaps (applied on the server's next tick, whatever it is): the mirror follows the "f" it is
+        # told, so a machine too slow to answer before the next tick cannot make the test fail
         if player.decide(view_of(mirror.game)):
             ws.send_text('{"type":"flap"}')
         while True:
@@ -168,8 +190,10 @@ def test_a_game_played_frame_by_frame_equals_its_replay_and_is_stored(client: Te
 
     flapped = [s for s in states if s["f"] == 1]
     passed = [s for s in states if s.get("ep", [None, False])[1]]
-    assert flapped and len(passed) == 2, "the perfect demonstrator passes two tubes"
-    assert passed[0]["ep"] == [0, True] and passed[0]["tube"][0] == TUBES_AHEAD
+    assert flapped and len(passed) >= 1, "the perfect demonstrator passes tubes"
+    assert passed[0]["ep"] == [0, True] and passed[0]["t"] == 80 + W  # final W ticks after the pass
+    assert next(s["tube"][0] for s in states if "tube" in s) == TUBES_AHEAD
+    assert next(s["t"] for s in states if "tube" in s) == 80  # a tube comes into view at once
     assert [s["t"] for s in states] == list(range(1, len(states) + 1))  # one state per tick, none skipped
 
     gid = mirror.game_id
@@ -187,6 +211,7 @@ def test_a_game_played_frame_by_frame_equals_its_replay_and_is_stored(client: Te
         "episodes": len(mirror.game.episodes),
         "started_at": g["started_at"],
         "ended_at": g["ended_at"],
+        "meta": {"protocol": 2, "window": W, "late_flaps": 0, "rewinds": 0},
     }
     first = mirror.game.episodes[0]
     d = client.get(f"/api/demonstrations/{gid}:0").json()
@@ -206,13 +231,14 @@ def test_a_game_without_flaps_crashes_into_one_stored_episode(client: TestClient
             frames.append(msg)
         states = [m for m in frames if m["type"] == "state"]
         assert states == [mirror.state_frame(False) for _ in states]
-        assert states[-1]["ep"] == [0, False] and states[-1]["over"] == "crashed" and "tube" not in states[-1]
+        # the crash is the last state; no ep (the episode is final only W ticks later, when over comes)
+        assert states[-1]["over"] == "crashed" and "tube" not in states[-1] and "ep" not in states[-1]
         assert msg == mirror.over_frame("crashed")
         stored = [m for m in frames if m["type"] == "stored"] or [ws.receive_json()]
         assert stored == mirror.stored_frames()
         assert stored[0]["complete"] is True and stored[0]["success"] is False
-        ws.send_text('{"type":"flap"}')  # the game is over: a late flap is told so
-        assert ws.receive_json() == socket_error("no_game", "send start first")
+        ws.send_text('{"type":"flap","t":999}')  # a flap that crossed the over on the wire: harmless
+        assert ws.receive_json() == socket_error("flap_ignored", "no game is running: the flap was ignored")
 
 
 def test_pause_stops_the_clock_and_end_stores_the_episode_in_flight(client: TestClient) -> None:
@@ -253,10 +279,14 @@ def test_pause_stops_the_clock_and_end_stores_the_episode_in_flight(client: Test
             '{"type":"teleport","y":150}',
             socket_error(
                 "unknown_type",
-                "unknown message type 'teleport'; expected one of start, flap, pause, resume, end, ping",
+                "unknown message type 'teleport'; expected one of start, flap, pause, resume, end, ping, stats",
             ),
         ),
-        ('{"type":"flap"}', socket_error("no_game", "send start first")),
+        ('{"type":"flap"}', socket_error("flap_ignored", "no game is running: the flap was ignored")),
+        (
+            '{"type":"flap","t":-1}',
+            socket_error("bad_flap", 'a flap\'s "t" is the tick it was pressed at, an integer in 0..2147483647'),
+        ),
         ('{"type":"pause"}', socket_error("no_game", "pause needs a game in progress")),
         ('{"type":"resume"}', socket_error("no_game", "resume needs a game in progress")),
         ('{"type":"end"}', socket_error("no_game", "end needs a game in progress")),
@@ -310,7 +340,7 @@ def test_sockets_without_a_valid_token_are_refused(client: TestClient) -> None:
     for path, frame, code in cases:
         with client.websocket_connect(path) as ws:
             assert _refused(ws) == (frame, code), path
-    with client.websocket_connect(f"/api/play?token={mine['token']}") as ws:  # the session is optional
+    with client.websocket_connect(f"/api/play?v=2&token={mine['token']}") as ws:  # the session is optional
         assert ws.receive_json()["session_id"] == mine["session_id"]
 
 
@@ -345,3 +375,41 @@ def test_a_flood_closes_with_4429(tmp_path: Any) -> None:
         with pytest.raises(WebSocketDisconnect) as closed:
             ws.receive_json()
         assert closed.value.code == 4429
+
+
+def test_pausing_again_does_not_restart_the_pause_timer(tmp_path: Any) -> None:
+    """The pause timeout counts from the first pause: a client that sends pause again and again cannot keep a
+    paused game alive (it used to restart the timer)."""
+    with open_client(tmp_path, pause_timeout=0.5) as c, c.websocket_connect(play_path(new_session(c))) as ws:
+        ws.receive_json()
+        ws.send_text('{"type":"start"}')
+        game = ws.receive_json()
+        ws.send_text('{"type":"pause"}')
+        while (msg := ws.receive_json())["type"] == "state":
+            pass
+        assert msg["type"] == "paused"
+        start = time.monotonic()
+        over = None
+        while over is None and time.monotonic() - start < 6.0:
+            time.sleep(0.2)
+            ws.send_text('{"type":"pause"}')  # again: answered paused, the timer keeps running
+            while (msg := ws.receive_json())["type"] not in ("paused", "over"):
+                pass
+            if msg["type"] == "over":
+                over = msg
+        assert over is not None, "a paused game was kept alive by pausing again"
+        assert over["game_id"] == game["game_id"] and over["reason"] == "pause_timeout"
+        assert time.monotonic() - start < 3.0  # the timeout (0.5 s) plus the once-a-second housekeeping
+
+
+@pytest.mark.parametrize("version", ["", "&v=1", "&v=3", "&v=two"])
+def test_a_socket_of_another_protocol_version_is_refused(client: TestClient, version: str) -> None:
+    """A v1 client (no ``v``) is told clearly, after the token checks, instead of playing a mismatched game."""
+    s = new_session(client)
+    with client.websocket_connect(f"/api/play?session={s['session_id']}&token={s['token']}{version}") as ws:
+        frame, code = _refused(ws)
+    assert code == 4426
+    assert frame == socket_error(
+        "unsupported_version",
+        "this server speaks play protocol v2: connect with ?v=2 and stamp every flap with its tick (docs/protocol.md)",
+    )

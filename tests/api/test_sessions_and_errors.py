@@ -22,7 +22,7 @@ def test_a_session_is_created_with_its_token_and_play_path(client: TestClient) -
         "token": body["token"],
         "player": "ann",  # stripped
         "source": "human",
-        "play_path": f"/api/play?session={sid}&token=<token>",
+        "play_path": f"/api/play?v=2&session={sid}&token=<token>",
         "tick_rate": TICK_RATE,
     }
     bot = new_session(client, "the-bot", "bot")

@@ -10,7 +10,6 @@ from demoshape import protocol
 from demoshape.core.demonstrator import Demonstrator, View, view_of
 from demoshape.core.flappy import Game, Physics
 from demoshape.tools.loadbots import Bot, Tally
-from demoshape.tools.play_client import FLAP_FRAME
 
 
 class Wire:
@@ -21,6 +20,12 @@ class Wire:
 
     def send_frame(self, data: bytes) -> None:
         self.sent.append(data)
+
+    def text(self, i: int) -> str:
+        """The payload of the i-th frame sent (a short masked client frame: 2 bytes, the mask, the payload)."""
+        data = self.sent[i]
+        mask, payload = data[2:6], data[6:]
+        return bytes(b ^ mask[j % 4] for j, b in enumerate(payload)).decode()
 
 
 @settings(max_examples=40, deadline=None)
@@ -46,12 +51,13 @@ def test_the_load_bot_flaps_when_the_demonstrator_would(game_seed: int, bot_seed
             ).encode()
         )
         flap = len(wire.sent) > before
+        if flap:  # stamped with the tick of the state it answers
+            assert wire.text(-1) == protocol.flap(s.t)
         if not res.game_over:
             assert flap == reference.decide(view_of(game)), f"tick {s.t}"
         else:
             assert not flap  # no flap after the last state
         flaps += flap
-    assert all(f == FLAP_FRAME for f in wire.sent)
     assert bot.ticks == game.state.t
     assert flaps == len(wire.sent)
 

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import asyncio
+import signal
 from collections.abc import Awaitable, Callable, Coroutine
+from pathlib import Path
 from typing import Any, TypeVar
 
 import pytest
@@ -113,7 +115,9 @@ def test_pause_resume_and_end_stores_the_episode_in_flight_as_incomplete(server:
         ('["flap"]', "bad_message"),
         ('{"kind":"flap"}', "bad_message"),
         ('{"type":"teleport","y":150}', "unknown_type"),
-        ('{"type":"flap"}', "no_game"),
+        ('{"type":"flap"}', "flap_ignored"),
+        ('{"type":"pause"}', "no_game"),
+        ('{"type":"ping","id":18446744073709551616}', "bad_ping_id"),
         (b"\xff\xfe", "bad_json"),
     ],
 )
@@ -144,11 +148,18 @@ async def _closed_with(sock: ClientConnection) -> tuple[int | None, list[dict[st
         return (exc.rcvd.code if exc.rcvd else None), seen
 
 
-def test_oversized_frame_closes_with_1009(server: LiveServer) -> None:
+def test_oversized_frame_gets_message_too_big_then_1009(server: LiveServer) -> None:
     async def action(sock: ClientConnection) -> None:
-        await sock.send('{"type":"flap","pad":"' + "x" * 5000 + '"}')
-        code, _ = await _closed_with(sock)
+        raw = '{"type":"flap","pad":"' + "x" * 5000 + '"}'
+        await sock.send(raw)
+        code, seen = await _closed_with(sock)
         assert code == 1009
+        assert seen == [
+            {
+                "type": "error",
+                "error": {"code": "message_too_big", "message": f"messages are at most 1024 bytes, got {len(raw)}"},
+            }
+        ]
 
     run(_with_witness(server, action))
 
@@ -174,11 +185,15 @@ def test_flood_closes_with_4429(server: LiveServer) -> None:
         ("", 4401, "missing_token"),
         ("?token=nonsense", 4401, "invalid_token"),
         ("OTHER", 4403, "wrong_session"),
+        ("V1", 4426, "unsupported_version"),
     ],
 )
 def test_sockets_without_a_valid_token_are_refused(server: LiveServer, query: str, close: int, code: str) -> None:
     async def action(_: ClientConnection) -> None:
-        if query == "OTHER":
+        if query == "V1":  # a v1 client: a valid session, no version
+            mine = server.session("old")
+            url = f"{server.ws_url}?session={mine['session_id']}&token={mine['token']}"
+        elif query == "OTHER":
             mine, theirs = server.session("mine"), server.session("theirs")
             url = f"{server.ws_url}?session={theirs['session_id']}&token={mine['token']}"
         else:
@@ -189,3 +204,33 @@ def test_sockets_without_a_valid_token_are_refused(server: LiveServer, query: st
         assert seen == [{"type": "error", "error": {"code": code, "message": seen[0]["error"]["message"]}}]
 
     run(_with_witness(server, action))
+
+
+def test_sigterm_ends_live_games_as_server_stopped_and_closes_with_1001(tmp_path: Path) -> None:
+    """On SIGTERM the player is told (``over`` with ``server_stopped``), the socket closes with the documented
+    going-away (1001, not uvicorn's own 1012), and the stored game says ``server_stopped``, not ``disconnected``."""
+    live = LiveServer(tmp_path).start()
+
+    async def main() -> tuple[str, int | None, list[dict[str, Any]]]:
+        ws, game = await open_game(live.play_url(live.session("stopped")))
+        await recv_type(ws, "state")
+        assert live.proc is not None
+        live.proc.send_signal(signal.SIGTERM)
+        code, seen = await _closed_with(ws)
+        return game["game_id"], code, seen
+
+    try:
+        game_id, code, seen = run(main())
+    finally:
+        live.stop()
+    overs = [m for m in seen if m["type"] == "over"]
+    assert [o["reason"] for o in overs] == ["server_stopped"]
+    assert overs[0]["game_id"] == game_id
+    assert code == 1001
+    live.start()
+    try:
+        g = live.get(f"/api/games/{game_id}")
+        assert (g["status"], g["end_reason"]) == ("ended", "server_stopped")
+        assert g["episodes"] == 1  # the episode in flight, stored as incomplete
+    finally:
+        live.stop()

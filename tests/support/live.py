@@ -99,7 +99,7 @@ class LiveServer:
             return r.json()
 
     def play_url(self, session: dict[str, Any]) -> str:
-        return f"{self.ws_url}?session={session['session_id']}&token={session['token']}"
+        return f"{self.ws_url}?v=2&session={session['session_id']}&token={session['token']}"
 
 
 async def recv_json(ws: ClientConnection, timeout: float = 10.0) -> dict[str, Any]:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 from pydantic import BaseModel, Field
 
 from demoshape.server.api.types import Number, Source
@@ -62,3 +64,6 @@ class GameOut(BaseModel):
     episodes: int
     started_at: str | None = Field(description="ISO 8601")
     ended_at: str | None = Field(description="ISO 8601")
+    meta: dict[str, Any] | None = Field(
+        None, description="How it was played (protocol v2: window, late flaps, rewinds, the client's counts)"
+    )

@@ -324,5 +324,6 @@ def get_game(game_id: GameId, db: DbDep) -> GameOut:
             "episodes": len(g.episodes),
             "started_at": _iso_text(g.started_at),
             "ended_at": _iso_text(g.ended_at),
+            "meta": g.meta,
         }
     )

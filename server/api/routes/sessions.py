@@ -39,7 +39,7 @@ class SessionIn(BaseModel):
 
 class SessionOut(BaseModel):
     session_id: str
-    token: str = Field(description="Opens /api/play?session=<id>&token=<token>; shown only once")
+    token: str = Field(description="Opens /api/play?v=2&session=<id>&token=<token>; shown only once")
     player: str
     source: str
     play_path: str
@@ -90,7 +90,7 @@ def create_session(body: SessionIn, request: Request, db: DbDep, hub: HubDep, se
         token=token,
         player=name,
         source=body.source,
-        play_path=f"/api/play?session={session_id}&token=<token>",
+        play_path=f"/api/play?v=2&session={session_id}&token=<token>",
         tick_rate=settings.tick_rate,
     )
 
