@@ -1,10 +1,11 @@
 """Hypothesis-generated WebSocket traffic against a live play socket, while a witness game keeps playing.
 
-Three kinds of input: protocol messages (JSON of every shape, wrong types, huge numbers, deep nesting, every
-``type``), arbitrary frames (random bytes as text or binary, fragments, reserved bits, control frames), and raw
-bytes on the TCP stream after the upgrade. Every reply must be a documented message or error code, every close
-a documented close code; after each example the server answers ``/api/health`` and the witness game has kept
-ticking without a gap.
+Four kinds of input: protocol messages (JSON of every shape, wrong types, huge numbers, deep nesting, every
+``type``), hostile flap stamps in a running game (in the future, far in the past, out of order, duplicated, for
+another game, mixed with pause/resume), arbitrary frames (random bytes as text or binary, fragments, reserved bits,
+control frames), and raw bytes on the TCP stream after the upgrade. Every reply must be a documented message or
+error code, every close a documented close code; after each example the server answers ``/api/health`` and the
+witness game has kept ticking without a gap; a hostile game's stored episodes replay bit for bit.
 """
 
 from __future__ import annotations
@@ -24,22 +25,14 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from demoshape import protocol
+from demoshape.core.flappy import Physics, replay
 from demoshape.tools.play_client import open_raw
 from demoshape.tools.wsclient import OP_BINARY, OP_CLOSE, OP_CONT, OP_PING, OP_TEXT, RawSocket, frame, open_socket
 from tests.support.live import LiveServer
 
 MESSAGE_TYPES = {"hello", "game", "state", "stored", "over", "paused", "resumed", "pong", "error"}
-ERROR_CODES = {
-    "bad_json",
-    "bad_message",
-    "unknown_type",
-    "no_game",
-    "game_in_progress",
-    "paused",
-    "message_too_big",
-    "flood",
-}
-CLOSE_CODES = {1000, 1001, 1002, 1007, 1009, 4429, None}
+ERROR_CODES = set(protocol.OPEN_ERRORS) | {"message_too_big", "flood"}
+CLOSE_CODES = {1000, 1001, 1002, 1007, 1009, 4426, 4429, None}
 """Documented close codes (1002: broken framing, 1007: text that is not UTF-8; None: the server dropped the
 TCP connection of a client that broke the framing)."""
 MAX_BYTES = 1024
@@ -174,7 +167,22 @@ def _after(arena: tuple[LiveServer, str, Loop, Witness]) -> None:
 # --- strategies -------------------------------------------------------------------------------------------
 
 TYPES = st.sampled_from(
-    ["start", "flap", "pause", "resume", "end", "ping", "hello", "state", "", "FLAP", "start\x00", "\u202e", "x" * 300]
+    [
+        "start",
+        "flap",
+        "pause",
+        "resume",
+        "end",
+        "ping",
+        "stats",
+        "hello",
+        "state",
+        "",
+        "FLAP",
+        "start\x00",
+        "\u202e",
+        "x" * 300,
+    ]
 )
 HUGE = st.sampled_from([2**63, -(2**63) - 1, 10**400, 1e308, -1e308, 0.1 + 0.2]).map(str) | st.sampled_from(
     ["1e999999", "-1e999999", "1" * 900, "NaN", "Infinity", "-0"]
@@ -200,7 +208,8 @@ def messages(draw: st.DrawFn) -> bytes:
         return json.dumps(draw(JSON)).encode()
     if kind == 3:  # huge numbers where an id or the type goes
         where = draw(st.sampled_from(["id", "type", "t"]))
-        return f'{{"type":"ping","{where}":{draw(HUGE)}}}'.encode()
+        what = draw(st.sampled_from(["ping", "flap", "stats"]))
+        return f'{{"type":"{what}","{where}":{draw(HUGE)}}}'.encode()
     if kind == 4:  # deep nesting
         depth = draw(st.integers(100, 5000))
         opener, closer = draw(st.sampled_from([("[", "]"), ('{"a":', "}")]))
@@ -225,6 +234,89 @@ def test_protocol_messages_get_documented_answers(
     else:
         pongs = [m for m in replies if m["type"] == "pong"]
         assert pongs and pongs[-1]["id"].startswith("marker-")
+    _after(arena)
+
+
+STAMP = (
+    st.integers(-30, 30).map(lambda d: ("rel", d))  # around the newest state the client saw
+    | st.sampled_from([-1, 2**31, 2**63, 10**30]).map(lambda v: ("abs", v))
+    | st.sampled_from(['"5"', "1.5", "true", "null", "[3]", "{}"]).map(lambda v: ("raw", v))
+)
+ACTION = st.one_of(
+    st.tuples(st.just("flap"), STAMP, st.sampled_from(["own", "none", "other", "junk"])),
+    st.tuples(st.sampled_from(["pause", "resume", "start", "ping", "stats"]), st.none(), st.none()),
+)
+
+
+async def _hostile_game(url: str, actions: list[Any], pauses: list[float]) -> tuple[list[dict[str, Any]], str]:
+    """A game that gets ``actions`` as it ticks; returns every reply and the game's id, once it is over."""
+    got: list[dict[str, Any]] = []
+    sock = await open_socket(url, lambda raw: got.append(protocol.parse(raw)))
+    try:
+        sock.send_text(protocol.START)
+        loop = asyncio.get_running_loop()
+        end = loop.time() + 10
+        while loop.time() < end and not any(m["type"] == "state" for m in got):
+            await asyncio.sleep(0.005)
+        game_id = next(m["game_id"] for m in got if m["type"] == "game")
+        for (kind, stamp, whose), pause in zip(actions, pauses, strict=False):
+            if kind != "flap":
+                sock.send_text(protocol.ping(1) if kind == "ping" else json.dumps({"type": kind, "game_id": game_id}))
+            else:
+                seen = max((m["t"] for m in got if m["type"] == "state"), default=0)
+                how, value = stamp
+                t = seen + value if how == "rel" else value
+                gid = {
+                    "own": f',"game_id":"{game_id}"',
+                    "none": "",
+                    "other": ',"game_id":"other"',
+                    "junk": ',"game_id":7',
+                }
+                sock.send_text(f'{{"type":"flap","t":{t}{gid[whose]}}}')
+            await asyncio.sleep(pause)
+        marker = f"marker-{time.monotonic_ns()}"
+        sock.send_text(json.dumps({"type": "ping", "id": marker}))
+        sock.send_text(protocol.RESUME)
+        sock.send_text(protocol.END)
+        end = loop.time() + 10
+        while loop.time() < end and not sock.closed.done():
+            if any(m["type"] == "over" and m["game_id"] == game_id for m in got) and any(
+                m["type"] == "pong" and m["id"] == marker for m in got
+            ):
+                break
+            await asyncio.sleep(0.005)
+        assert not sock.closed.done(), f"closed with {sock.closed.result()}"
+        assert any(m["type"] == "pong" and m["id"] == marker for m in got), "no pong: the socket hung"
+        sock.close()
+        return got, game_id
+    finally:
+        sock.abort()
+        await asyncio.sleep(0)
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=list(HealthCheck))
+@given(st.lists(ACTION, min_size=1, max_size=12), st.lists(st.sampled_from([0.0, 0.0, 0.01, 0.03, 0.1]), max_size=12))
+def test_hostile_flap_stamps_never_crash_rewrite_or_stall_a_game(
+    arena: tuple[LiveServer, str, Loop, Witness], actions: list[Any], pauses: list[float]
+) -> None:
+    """Flaps stamped anywhere, for any game, in any order, between pauses and resumes: documented answers only,
+    the game ends when asked, and every episode it stored replays bit for bit from its seed and flap ticks."""
+    live, url, loop, witness = arena
+    witness.reset_gap()
+    STATS["hostile stamps"] += sum(a[0] == "flap" for a in actions)
+    replies, game_id = loop.run(_hostile_game(url, actions, pauses + [0.0] * len(actions)))
+    _check(replies, None, closed_ok=False)
+    with httpx.Client(base_url=live.url, timeout=10) as c:
+        g = c.get(f"/api/games/{game_id}").json()
+        assert g["status"] in ("ended", "over")
+        flaps = g["flap_ticks"]
+        assert flaps == sorted(set(flaps)) and all(0 <= f < g["n_ticks"] for f in flaps)
+        rebuilt = replay(g["seed"], Physics.from_dict(g["physics"]), flaps, n_ticks=g["n_ticks"])
+        stored = [m for m in replies if m["type"] == "stored" and m["game_id"] == game_id]
+        assert len(rebuilt.episodes) == g["episodes"] >= len(stored)
+        for e in rebuilt.episodes:
+            d = c.get(f"/api/demonstrations/{game_id}:{e.index}").json()
+            assert d["trajectory"] == e.arrays()
     _after(arena)
 
 
