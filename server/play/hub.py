@@ -29,7 +29,7 @@ from demoshape import protocol
 from demoshape.core.analysis import source_agent_space
 from demoshape.core.flappy import Episode, Game, Physics
 from demoshape.protocol import OverReason
-from demoshape.server.play.live import LiveGame
+from demoshape.server.play.live import WINDOW, LiveGame
 from demoshape.server.settings import Settings
 from demoshape.server.writer import Writer
 from demoshape.storage import data
@@ -191,33 +191,49 @@ class Hub:
             self.ticks += 1
 
     async def _tick_all(self) -> None:
+        # The hot loop: one tick of every game. The window costs a clock increment and a look at the oldest
+        # pending episode; a finished episode (every 80 ticks) and a finality go the slow way.
         out: list[tuple[Connection, str]] = []
         max_ticks = self.settings.max_game_ticks
         state_frame = protocol.state_frame
+        window = WINDOW
         for lg in list(self.games.values()):
             if lg.paused:
                 continue
             g = lg.game
+            now = lg.now + 1
+            lg.now = now
+            pending = lg.pending
+            final = None
+            crash_final = False
             if g.over:  # crashed, not final yet: only the clock runs (a late flap may still undo the crash)
-                lg.now += 1
-                final, crash_final = self._finalize(lg)
+                if pending[0].t[-1] + window <= now:
+                    final, crash_final = self._finalize(lg)
             else:
-                flap = lg.flap_due()
-                s, _ = lg.step(flap)
-                lg.now += 1
-                final, crash_final = self._finalize(lg)
-                ep = None if final is None else (final.index, final.success)
+                flap = lg.want_flap
+                if flap:
+                    lg.want_flap = False
+                if lg.planned and now - 1 in lg.planned:
+                    lg.planned.discard(now - 1)
+                    flap = True
+                res = g.tick(flap)
+                s = res.state
                 tube = None
-                if lg.tube_due is not None:
-                    k = lg.tube_due
-                    lg.tube_due = None
-                    tube = (k, g.course.right_edge(k), g.course.window_middle(k))
+                if res.finished is not None:
+                    lg.finished(res.finished, res.game_over)
+                    if lg.tube_due is not None:
+                        k = lg.tube_due
+                        lg.tube_due = None
+                        tube = (k, g.course.right_edge(k), g.course.window_middle(k))
+                if pending and pending[0].t[-1] + window <= now:
+                    final, crash_final = self._finalize(lg)
+                ep = None if final is None else (final.index, final.success)
                 m = g.course.window_middle(g.tube)
                 text = state_frame(s.t, s.x, s.y, s.v, g.tube, m, flap, ep, tube, g.over, lg.last_stamp)
                 out.append((lg.conn, text))
             if crash_final:
                 out.append((lg.conn, self.over(lg, OverReason.CRASHED)))
-            elif lg.now >= max_ticks:
+            elif now >= max_ticks:
                 out.append((lg.conn, self.end_game(lg, OverReason.TICK_LIMIT)))
         for conn, text in out:
             await conn.send(text)

@@ -114,15 +114,6 @@ class LiveGame:
                 self.rewind(stamp)
         return None
 
-    def flap_due(self) -> bool:
-        """Whether the tick about to leave state ``now`` flaps (and forgets that it was asked)."""
-        flap = self.want_flap
-        self.want_flap = False
-        if self.planned and self.now in self.planned:
-            self.planned.discard(self.now)
-            flap = True
-        return flap
-
     # --- the window -------------------------------------------------------------------------------------
 
     def rewind(self, s: int) -> None:
@@ -156,20 +147,22 @@ class LiveGame:
         while g.state.t < self.now and not g.over:
             self.step(g.state.t in inputs)
 
-    def step(self, flap: bool) -> tuple[BirdState, Episode | None]:
-        """One tick of the simulation; a finished episode joins the pending ones."""
+    def step(self, flap: bool) -> None:
+        """One tick of the simulation (re-simulating; the hub's ticker inlines the same)."""
+        res = self.game.tick(flap)
+        if res.finished is not None:
+            self.finished(res.finished, res.game_over)
+
+    def finished(self, e: Episode, crashed: bool) -> None:
+        """An episode just finished: it waits in ``pending`` until final; a tube passed brings one into view."""
         g = self.game
-        res = g.tick(flap)
-        e = res.finished
-        if e is not None:
-            g.episodes.clear()
-            self.pending.append(e)
-            if not res.game_over:
-                k = g.tube + 2
-                if k > self.revealed:
-                    self.revealed = k
-                    self.tube_due = k
-        return res.state, e
+        g.episodes.clear()
+        self.pending.append(e)
+        if not crashed:
+            k = g.tube + 2
+            if k > self.revealed:
+                self.revealed = k
+                self.tube_due = k
 
     def final(self) -> Episode | None:
         """The oldest pending episode if it is final now (it ended ``W`` ticks ago or more)."""
