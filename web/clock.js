@@ -1,6 +1,8 @@
 // The clock between the server's ticks and this page: states arrive at the tick rate, with the network's
-// jitter; the bird is drawn a little behind the newest tick, interpolated between ticks (or briefly
-// extrapolated), at the display's rate. Knows nothing of sockets or phases.
+// jitter. The page's own clock (tickAt) follows their earliest arrivals, drifting gently, so it neither runs
+// away from the server's nor jumps with the jitter; the predicted bird is drawn from it (predict.js). Without
+// a prediction the bird is drawn a little behind the newest tick, interpolated between ticks (sample).
+// Knows nothing of sockets or phases.
 
 /**
  * Recent states by tick, and a mapping from tick to local time that follows the earliest arrivals (a
@@ -34,6 +36,11 @@ export class StateBuffer {
     }
     this.states.push(state);
     if (this.states.length > 64) this.states.splice(0, this.states.length - 64);
+  }
+
+  /** The page's clock at local time `nowMs`, in (fractional) ticks; null before the first state. */
+  tickAt(nowMs) {
+    return this.offset === null ? null : (nowMs - this.offset) / this.period;
   }
 
   delayTicks() {

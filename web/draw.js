@@ -1,8 +1,9 @@
 // Layout and the frame loop: the canvas fitted to the stage at devicePixelRatio, and on every display frame
-// the scene of the phase (the idle bird before a game; the game's tubes and its bird, interpolated by the
-// clock, during one) handed to the renderer. Frame times are kept for the tests.
+// the scene of the phase (the idle bird before a game; the game's tubes and its predicted bird at the page's
+// clock, during one) handed to the renderer. Frame times and the drawn bird are kept for the tests.
 
 import { app, ui } from "./page.js";
+import { clockTick, sendStats } from "./phases.js";
 import { MAX_ASPECT, MIN_ASPECT, Renderer } from "./render.js";
 
 const FRAME_SAMPLES = 3000;
@@ -36,15 +37,27 @@ function scene(now) {
     return { bird: idleBird(now), tubes: [], score: 0, next: null, overlay: false, dead: false, flash: 0,
       timeMs: now, showScore: false, flapAge: 1e9 };
   }
-  const frozen = app.phase === "paused" || app.phase === "resuming";
-  const bird = frozen ? g.state : (app.buffer.sample(now, g.over) || g.state);
+  const frozen = app.phase === "paused" || app.phase === "resuming" || app.phase === "disconnected";
+  const pred = g.pred;
+  let bird = pred.lastDrawn || g.state;
+  if (!frozen && !g.over && !g.ending) {
+    // The display runs one tick ahead of the clock: a flap stamped at tick n changes the bird's height from
+    // state n + 2 on (y moves with the old v first), so drawing between states n + 1 and n + 2 shows it rise
+    // in the very next frame.
+    bird = pred.drawn(clockTick(now), now);
+  }
+  if (bird.dead && !g.deadAt) {
+    g.deadAt = now; // the predicted crash: shown now, final once the server's `over` comes
+    app.flashUntil = now + 160;
+    sendStats(g);
+  }
   return {
     bird,
     tubes: [...g.tubes.values()],
-    score: g.score,
-    next: g.state.k,
+    score: pred.tube,
+    next: pred.tube,
     overlay: app.overlay,
-    dead: g.over && now >= g.overAt,
+    dead: Boolean(bird.dead) || (g.over && now >= g.overAt),
     flash: Math.max(0, (app.flashUntil - now) / 160),
     timeMs: now,
     showScore: app.phase !== "over",
@@ -63,11 +76,16 @@ function frame(now) {
   if (lastFrame !== null) {
     f.deltas.push(now - lastFrame);
     f.draw.push(t1 - t0);
-    f.x.push(app.phase === "playing" ? sc.bird.x : null);
+    const playing = app.phase === "playing" && !sc.dead; // a dead bird waits for the server's over
+    f.x.push(playing ? sc.bird.x : null);
+    f.y.push(playing ? sc.bird.y : null);
+    f.t.push(playing ? now : null);
     if (f.deltas.length > FRAME_SAMPLES) {
       f.deltas.shift();
       f.draw.shift();
       f.x.shift();
+      f.y.shift();
+      f.t.shift();
     }
   }
   lastFrame = now;
@@ -75,7 +93,7 @@ function frame(now) {
 }
 
 export function resetFrames() {
-  app.frames = { deltas: [], draw: [], x: [] };
+  app.frames = { deltas: [], draw: [], x: [], y: [], t: [] };
   lastFrame = null;
 }
 

@@ -1,18 +1,21 @@
-// The demoshape game page: sends key presses over the play socket (server/play/, docs/protocol.md) and draws
-// what the server says. The server simulates the game; this page never decides what happened.
+// The demoshape game page: sends key presses over the play socket (server/play/, docs/protocol.md), each
+// stamped with the tick it was pressed at, and draws its own prediction of the game (physics.js, bit for bit
+// the server's), which the server's states confirm or correct. The server decides what happened.
 //
-// The page's modules, by concern: clock.js (tick timing, interpolation between ticks), socket.js (the session,
+// The page's modules, by concern: clock.js (the page's clock against the server's ticks), predict.js (the
+// prediction and its reconciliation, on physics.js), socket.js (the session,
 // the connection, pings, reconnecting), phases.js (the game's phases and what the server's messages and the
 // player's key do to them), input.js (keys, touch, the name form, visibility), draw.js (layout and the frame
 // loop; render.js draws), page.js (the shared state, the elements, the banner and counts). This one wires them.
 // Counts: "recorded"/"succeeded" come from the server's `stored` acknowledgements; after a drop, the episodes
 //   of the cut game (stored by the server, never acknowledged) are read from GET /api/demonstrations?game_id=.
-// Test hooks: window.demoshape (phase, state, tubes, counts, lastOver, frames(), resetFrames(), send(), ...).
+// Test hooks: window.demoshape (phase, state, tubes, counts, lastOver, frames(), resetFrames(), send(), ...;
+//   the prediction: mispredictions, corrections, confirmed, predicted, drawn, stamps, clock).
 
 import { resetFrames, startDrawing } from "./draw.js";
 import { installInput, setOverlay } from "./input.js";
 import { app, setPhase, ui, updateCounts } from "./page.js";
-import { onClose, onMessage } from "./phases.js";
+import { endMessage, onClose, onMessage } from "./phases.js";
 import { onSocket, send } from "./socket.js";
 
 onSocket({ message: onMessage, close: onClose });
@@ -38,15 +41,31 @@ window.demoshape = {
   get errors() { return app.errors.slice(); },
   get overlay() { return app.overlay; },
   get physics() { return { ...app.physics }; },
+  /** Server states that differed from the page's prediction at their tick (each one corrected). */
+  get mispredictions() { return app.game ? app.game.pred.mispredictions : 0; },
+  /** Corrections that moved the drawn bird (blended over a few frames). */
+  get corrections() { return app.game ? app.game.pred.corrections : 0; },
+  /** Server states equal, bit for bit, to the prediction at their tick. */
+  get confirmed() { return app.game ? app.game.pred.confirmed : 0; },
+  /** The newest predicted state, the bird drawn in the last frame, the ticks this page flapped at. */
+  get predicted() { return app.game ? { ...app.game.pred.sim.state, k: app.game.pred.tube } : null; },
+  get drawn() { return app.game && app.game.pred.lastDrawn ? { ...app.game.pred.lastDrawn } : null; },
+  get stamps() { return app.game ? app.game.pred.stamps.slice() : []; },
+  get predictedCrash() { return app.game ? app.game.pred.crashAt : null; },
+  /** The page's clock (fractional ticks) now. */
+  get clock() { return app.buffer.tickAt(performance.now()); },
+  get quietErrors() { return app.quietErrors; },
   get canvas() { return { css: [ui.canvas.clientWidth, ui.canvas.clientHeight], px: [ui.canvas.width, ui.canvas.height] }; },
   /** rAF deltas (ms), draw times (ms) and the bird's drawn x (world units; null when not playing). */
   frames() {
     const f = app.frames;
-    return { deltas: f.deltas.slice(), draw: f.draw.slice(), x: f.x.slice(), tickRate: app.tickRate };
+    return { deltas: f.deltas.slice(), draw: f.draw.slice(), x: f.x.slice(), y: f.y.slice(), t: f.t.slice(),
+      tickRate: app.tickRate };
   },
   resetFrames,
-  /** Sends a raw protocol message, as a player could from the console (the tests use it for errors). */
-  send(msg) { return send(msg); },
+  /** Sends a raw protocol message, as a player could from the console (the tests use it for errors); an
+   *  unstamped `end` is stamped with the tick drawn last, as the page's own end is (phases.js' endMessage). */
+  send(msg) { return send(msg && msg.type === "end" && msg.t === undefined ? endMessage() : msg); },
   setOverlay,
 };
 

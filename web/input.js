@@ -4,7 +4,7 @@
 // the tab stays hidden longer than its pause timeout), and a closed tab ends it.
 
 import { app, ui, updateCounts, words } from "./page.js";
-import { onHidden, press } from "./phases.js";
+import { endMessage, onHidden, press } from "./phases.js";
 import { connect, createSession, send } from "./socket.js";
 
 export function setOverlay(on) {
@@ -72,6 +72,6 @@ export function installInput() {
   });
 
   window.addEventListener("pagehide", () => {
-    if (app.game && !app.game.over) send({ type: "end" });
+    if (app.game && !app.game.over) send(endMessage());
   });
 }

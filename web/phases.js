@@ -1,6 +1,7 @@
 // The game's phases and what moves the page between them: the server's messages (hello, game, state, over...),
-// a closed socket, and the player's one key (press). The server decides what happened; this module only
-// follows it, and guards the key: the restart lock after a crash, the countdown before a resume.
+// a closed socket, and the player's one key (press). The server decides what happened; the page predicts it
+// (predict.js: its flaps show at once, the server's states confirm or correct them) and guards the key: the
+// restart lock after a crash, the countdown before a resume.
 //
 // name -> connecting -> ready -(Space: start + flap)-> starting -> playing -> over -(Space)-> starting
 //   playing -(tab hidden: `pause`)-> paused -(Space: 3-2-1, then `resume`)-> resuming -> playing; the server
@@ -10,6 +11,7 @@
 import { StateBuffer } from "./clock.js";
 import { resize } from "./draw.js";
 import { app, countEpisode, DEFAULT_PHYSICS, hideBanner, setConn, setPhase, showBanner, ui, words } from "./page.js";
+import { Prediction } from "./predict.js";
 import { setBeacons } from "./render.js";
 import { scheduleReconnect, send, startPings } from "./socket.js";
 
@@ -18,6 +20,8 @@ const RESTART_LOCK_MS = 600; // after a crash, keys mashed in panic do not start
 // come more than the lock after the crash, and a key pressed as it appears would otherwise start a game.
 const RESUME_COUNTDOWN = 3;
 const RESUME_STEP_MS = 450;
+// Races of a predicting page with the server, harmless and expected: no banner (docs/protocol.md).
+const QUIET = new Set(["flap_ignored", "flap_in_future", "flap_out_of_order", "wrong_game"]);
 
 // --- the server's messages ----------------------------------------------------------------------------------
 
@@ -46,7 +50,8 @@ export function onMessage(msg, now) {
     case "error": {
       const err = msg.error || {};
       app.errors.push(err);
-      showBanner(words(err.code, err.message), "error", 5000);
+      if (QUIET.has(err.code)) app.quietErrors += 1;
+      else showBanner(words(err.code, err.message), "error", 5000);
       break;
     }
     default:
@@ -58,6 +63,7 @@ function onHello(msg) {
   const wasDisconnected = app.phase === "disconnected";
   app.tickRate = msg.tick_rate;
   app.physics = msg.physics || DEFAULT_PHYSICS;
+  app.ahead = msg.ahead ?? 2;
   setBeacons(msg.beacons);
   app.buffer = new StateBuffer(1000 / app.tickRate);
   resize();
@@ -97,8 +103,11 @@ async function reconcileLostGames() {
 function onGame(msg, now) {
   const tubes = new Map();
   for (const t of msg.tubes) tubes.set(t[0], t);
-  const state = { ...msg.state, k: 0, m: tubes.get(0)[2], f: 0 };
-  app.game = { game_id: msg.game_id, seed: msg.seed, tubes, state, over: false, overAt: 0, score: 0 };
+  const state = { ...msg.state, k: 0, m: tubes.get(0)[2], f: 0, a: -1 };
+  const pred = new Prediction(app.physics, msg, app.startFlap);
+  app.startFlap = false;
+  app.game = { game_id: msg.game_id, seed: msg.seed, tubes, state, over: false, overAt: 0, score: 0, pred,
+    deadAt: 0, statsSent: "" };
   app.gamesInFlight.add(msg.game_id);
   app.buffer = new StateBuffer(1000 / app.tickRate);
   app.buffer.reset(state, now);
@@ -108,17 +117,41 @@ function onGame(msg, now) {
 function onState(msg, now) {
   const g = app.game;
   if (!g || g.over) return;
-  if (msg.tube) g.tubes.set(msg.tube[0], msg.tube);
-  for (const k of g.tubes.keys()) if (k < msg.k - 2) g.tubes.delete(k);
-  g.state = msg;
-  g.score = msg.k;
-  app.buffer.push(msg, now);
-  if (msg.f) app.lastFlapAt = now;
-  if (msg.over) {
-    g.over = true;
-    g.overAt = now;
-    app.flashUntil = now + 160;
+  if (msg.tube) {
+    g.tubes.set(msg.tube[0], msg.tube);
+    g.pred.knowTube(msg.tube);
   }
+  for (const k of g.tubes.keys()) if (k < Math.min(msg.k, g.pred.tube) - 2) g.tubes.delete(k);
+  g.state = msg;
+  app.buffer.push(msg, now);
+  if (g.pred.onServerState(msg, now) === "corrected") sendStats(g);
+}
+
+/** The page's prediction counts for this game: the server keeps the last ones in the game's metadata. */
+export function sendStats(g) {
+  const c = g.pred.counts();
+  const key = `${c.mispredictions}/${c.corrections}/${c.flaps}`;
+  if (key === g.statsSent) return;
+  if (send({ type: "stats", game_id: g.game_id, mispredictions: c.mispredictions, corrections: c.corrections,
+    flaps: c.flaps })) g.statsSent = key;
+}
+
+/** `end`, stamped with the tick drawn last: the server runs the game on to it, so that all that was drawn
+ * is stored. The drawing stops here. */
+export function endMessage() {
+  const g = app.game;
+  if (!g || g.over) return { type: "end" };
+  g.ending = true;
+  sendStats(g);
+  const d = g.pred.lastDrawn;
+  return d ? { type: "end", t: Math.ceil(d.t) } : { type: "end" };
+}
+
+/** The page's clock in ticks (null before the first state): the tick a key press is stamped with. */
+export function clockTick(now) {
+  const g = app.game;
+  const c = app.buffer.tickAt(now);
+  return c === null ? (g ? g.state.t : 0) : c;
 }
 
 const REASONS = {
@@ -134,10 +167,11 @@ function onOver(msg, now) {
   const g = app.game;
   if (g && g.game_id === msg.game_id) {
     g.over = true;
-    g.overAt = g.overAt || now;
+    g.overAt = g.deadAt || g.overAt || now;
   }
   app.restartAfter = Math.max(g && g.game_id === msg.game_id ? g.overAt : 0, now) + RESTART_LOCK_MS;
-  app.gamesInFlight.delete(msg.game_id);
+  // a server going away sends the over, then closes before its last acknowledgements: counted over REST
+  if (msg.reason !== "server_stopped") app.gamesInFlight.delete(msg.game_id);
   app.lastOver = msg;
   const score = msg.successes;
   app.best = Math.max(app.best, score);
@@ -169,8 +203,10 @@ export function onClose(ev) {
 
 function startGame() {
   if (!send({ type: "start" })) return;
-  send({ type: "flap" }); // the key that starts the game is also its first flap
+  send({ type: "flap", t: 0 }); // the key that starts the game is also its first flap, at tick 0
+  app.startFlap = true;
   app.lastFlapSent = performance.now();
+  app.lastFlapAt = app.lastFlapSent;
   setPhase("starting");
 }
 
@@ -185,11 +221,17 @@ export function press() {
       if (now < app.restartAfter) return;
       startGame();
       break;
-    case "playing":
-      if (!app.game || app.game.over) return;
-      if (now - app.lastFlapSent < 20) return; // at most one flap per tick reaches the game anyway
-      if (send({ type: "flap" })) app.lastFlapSent = now;
+    case "playing": {
+      const g = app.game;
+      if (!g || g.over || g.pred.crashAt !== null) return;
+      // the tick the player saw (never further ahead of the newest server state than the server accepts)
+      const n = Math.max(0, Math.min(Math.floor(clockTick(now)), g.state.t + app.ahead));
+      const stamp = g.pred.flap(n); // drawn from the next frame on; null: this tick flapped already
+      if (stamp === null) return;
+      app.lastFlapAt = now;
+      if (send({ type: "flap", t: stamp, game_id: g.game_id })) app.lastFlapSent = now;
       break;
+    }
     case "paused":
       if (document.visibilityState === "visible") resumeAfterCountdown();
       break;

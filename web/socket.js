@@ -4,6 +4,7 @@
 
 import { app, hideBanner, setConn, setPhase, showBanner, ui } from "./page.js";
 
+const PROTOCOL = 2; // docs/protocol.md: flaps carry the tick they were pressed at
 const PING_EVERY_MS = 2000;
 const BACKOFF_FIRST_MS = 500;
 const BACKOFF_MAX_MS = 10000;
@@ -37,7 +38,7 @@ export async function createSession(player) {
 function socketUrl() {
   const proto = location.protocol === "https:" ? "wss:" : "ws:";
   const s = app.session;
-  const q = `session=${encodeURIComponent(s.session_id)}&token=${encodeURIComponent(s.token)}`;
+  const q = `v=${PROTOCOL}&session=${encodeURIComponent(s.session_id)}&token=${encodeURIComponent(s.token)}`;
   return `${proto}//${location.host}/api/play?${q}`;
 }
 

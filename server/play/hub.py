@@ -194,7 +194,6 @@ class Hub:
         # The hot loop: one tick of every game. The window costs a clock increment and a look at the oldest
         # pending episode; a finished episode (every 80 ticks) and a finality go the slow way.
         out: list[tuple[Connection, str]] = []
-        max_ticks = self.settings.max_game_ticks
         state_frame = protocol.state_frame
         window = WINDOW
         for lg in list(self.games.values()):
@@ -233,8 +232,8 @@ class Hub:
                 out.append((lg.conn, text))
             if crash_final:
                 out.append((lg.conn, self.over(lg, OverReason.CRASHED)))
-            elif now >= max_ticks:
-                out.append((lg.conn, self.end_game(lg, OverReason.TICK_LIMIT)))
+            elif now >= lg.stop_at:  # the tick limit, or a stamped end
+                out.append((lg.conn, self.end_game(lg, lg.stop_reason)))
         for conn, text in out:
             await conn.send(text)
 
@@ -295,7 +294,9 @@ class Hub:
     def new_game(self, conn: Connection) -> LiveGame:
         game_id = uuid.uuid4().hex
         seed = secrets.randbits(63)
-        lg = LiveGame(conn, Game(seed, self.physics), game_id, revealed=TUBES_AHEAD - 1)
+        lg = LiveGame(
+            conn, Game(seed, self.physics), game_id, revealed=TUBES_AHEAD - 1, stop_at=self.settings.max_game_ticks
+        )
         info = conn.session
         self.writer.submit(
             data.NewGame(

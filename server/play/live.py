@@ -50,13 +50,15 @@ class LiveGame:
         "pending",
         "planned",
         "revealed",
+        "stop_at",
+        "stop_reason",
         "rewinds",
         "successes",
         "tube_due",
         "want_flap",
     )
 
-    def __init__(self, conn: Connection, game: Game, game_id: str, revealed: int) -> None:
+    def __init__(self, conn: Connection, game: Game, game_id: str, revealed: int, stop_at: int = 2**62) -> None:
         self.conn = conn
         self.game = game
         self.game_id = game_id
@@ -80,6 +82,9 @@ class LiveGame:
         """The highest tube index sent to the client."""
         self.tube_due: int | None = None
         """A tube to send with the next state."""
+        self.stop_at = stop_at
+        """The clock tick at which the ticker ends the game: the tick limit, or the tick of a stamped ``end``."""
+        self.stop_reason = protocol.OverReason.TICK_LIMIT
 
     # --- flaps ------------------------------------------------------------------------------------------
 
@@ -113,6 +118,15 @@ class LiveGame:
             else:
                 self.rewind(stamp)
         return None
+
+    def end_at(self, stamp: int) -> bool:
+        """A stamped ``end`` (the tick the player saw when ending): whether the game goes on to that tick first
+        (at most ``AHEAD`` ticks; a stamp at or before the clock ends it now)."""
+        if stamp <= self.now:
+            return False
+        self.stop_at = min(self.stop_at, stamp, self.now + AHEAD)
+        self.stop_reason = protocol.OverReason.ENDED
+        return True
 
     # --- the window -------------------------------------------------------------------------------------
 

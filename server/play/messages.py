@@ -41,6 +41,12 @@ def handle(hub: Hub, conn: Connection, raw: str | bytes) -> str | None:
         if lg is None:
             return protocol.error_frame(protocol.NO_GAME, f"{kind} needs a game in progress")
         if kind == "end":
+            try:
+                stamp, _ = protocol.flap_stamp(msg)
+            except protocol.ProtocolError as exc:
+                return exc.frame()
+            if stamp is not None and not lg.paused and lg.end_at(stamp):
+                return None  # the game goes on to the tick the player saw, then ends (its over comes then)
             return hub.end_game(lg, OverReason.ENDED)
         pause = kind == "pause"
         if pause and not lg.paused:

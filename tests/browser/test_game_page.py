@@ -147,7 +147,8 @@ def test_reconnects_after_the_server_drops_the_socket(page: Page, live_server: L
     assert hook(page, "reconnects") == 1
     expect(page.locator("#banner")).to_contain_text("Back online")
     game = check_replays(live_server, cut)
-    assert game["end_reason"] in ("disconnected", "server_stopped")  # uvicorn closes sockets first
+    assert game["end_reason"] == "server_stopped"  # told so before the socket closed (1001), not "disconnected"
+    assert hook(page, "lastOver")["reason"] == "server_stopped"
     last = live_server.get("/api/demonstrations", game_id=cut, limit=500)["items"][-1]
     assert (last["success"], last["complete"]) == (False, False)
 
