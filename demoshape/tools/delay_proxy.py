@@ -111,6 +111,7 @@ class DelayProxy:
 
     def _run(self) -> None:
         loop = asyncio.new_event_loop()
+        asyncio.set_event_loop(loop)
         self._loop = loop
 
         async def start() -> None:
@@ -123,7 +124,8 @@ class DelayProxy:
         tasks = list(self._tasks)
         for task in tasks:
             task.cancel()
-        loop.run_until_complete(asyncio.gather(*tasks, return_exceptions=True))
+        if tasks:
+            loop.run_until_complete(asyncio.gather(*tasks, return_exceptions=True))
         loop.close()
 
     def start(self) -> DelayProxy:

@@ -42,8 +42,6 @@ CHROMIUM_ARGS = [
 ]
 """As the browser tests launch it (tests/browser/conftest.py)."""
 PROBE = Path(__file__).with_name("latency_probe.js")
-MISPREDICTION_HOOKS = ("mispredictions", "corrections")
-"""Names under which the page's test hooks (``window.demoshape``) may count its mispredictions."""
 
 
 @dataclass(frozen=True)
@@ -78,15 +76,6 @@ def _stored(base: str, game_id: str, deadline: float) -> dict[str, Any] | None:
             time.sleep(0.2)
 
 
-def _mispredictions(page: Any) -> int | None:
-    value = page.evaluate(
-        "(names) => { const h = window.demoshape; for (const n of names) if (h && typeof h[n] === 'number')"
-        " return h[n]; return null; }",
-        list(MISPREDICTION_HOOKS),
-    )
-    return None if value is None else int(value)
-
-
 def run_condition(browser: Any, server_url: str, server_port: int, delay: Delay, plan: Plan, seed: int) -> Condition:
     from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
@@ -115,13 +104,15 @@ def run_condition(browser: Any, server_url: str, server_port: int, delay: Delay,
                 c.finished = False
                 page.evaluate("() => window.demoshape.send({type: 'end'})")
             probe = page.evaluate(
-                "() => ({frames: window.__probe.frames, presses: window.__probe.presses, games: window.__probe.games})"
+                "() => ({frames: window.__probe.frames, presses: window.__probe.presses, games: window.__probe.games,"
+                " mispredictions: window.__probe.mispredictions})"
             )
-            c.mispredictions = _mispredictions(page)
         finally:
             context.close()
     deadline = time.monotonic() + 20
     games = set(probe["games"])
+    counted = [int(n) for gid, n in probe["mispredictions"].items() if gid in games]
+    c.mispredictions = sum(counted) if counted else None
     add_presses(c, probe["presses"], games)
     for gid in probe["games"]:
         got = _stored(server_url, gid, deadline)

@@ -24,9 +24,15 @@ class StoredGame:
 
     game_id: str
     y_by_tick: dict[int, float]
+    v_by_tick: dict[int, float]
     episodes: list[tuple[bool, bool]]
     """(complete, success) of each stored episode."""
-    flaps: int
+    flap_ticks: frozenset[int]
+    gravity: float
+
+    @property
+    def flaps(self) -> int:
+        return len(self.flap_ticks)
 
 
 @dataclass
@@ -45,6 +51,9 @@ class Condition:
     games_equal: int = 0
     frames: int = 0
     frames_off: int = 0
+    frames_before_press: int = 0
+    """Frames that showed, between states n + 1 and n + 2, the path without the flap stamped at n that was
+    pressed a moment later (a page that answers within a frame bends the segment it is in): not a disagreement."""
     max_off: float = 0.0
     flaps: int = 0
     mispredictions: int | None = None
@@ -83,6 +92,7 @@ class Condition:
             "games_stored_equals_drawn": self.games_equal,
             "frames_compared": self.frames,
             "frames_off": self.frames_off,
+            "frames_before_press": self.frames_before_press,
             "max_off": self.max_off,
             "flaps": self.flaps,
             "mispredictions": self.mispredictions,
@@ -95,45 +105,60 @@ class Condition:
 def stored_game(game: dict[str, Any], episodes: list[dict[str, Any]]) -> StoredGame:
     """From ``GET /api/games/{id}`` and each ``GET /api/demonstrations/{episode_id}``."""
     y: dict[int, float] = {}
+    v: dict[int, float] = {}
     for e in episodes:
         tr = e["trajectory"]
-        for t, v in zip(tr["t"], tr["y"], strict=True):
-            y[int(t)] = float(v)
+        for t, yy, vv in zip(tr["t"], tr["y"], tr["v"], strict=True):
+            y[int(t)] = float(yy)
+            v[int(t)] = float(vv)
     return StoredGame(
         game_id=game["game_id"],
         y_by_tick=y,
+        v_by_tick=v,
         episodes=[(bool(e["complete"]), bool(e["success"])) for e in episodes],
-        flaps=len(game["flap_ticks"]),
+        flap_ticks=frozenset(int(t) for t in game["flap_ticks"]),
+        gravity=float(game["physics"].get("gravity", -0.1356)),
     )
 
 
-def drawn_off(frames: list[list[Any]], stored: StoredGame) -> tuple[int, int, float]:
-    """(frames compared, frames off the stored trajectory, the largest distance) for one game's drawn frames."""
-    ys = stored.y_by_tick
+def _between(a: float, b: float, f: float) -> float:
+    return a if f == 0 else a + (b - a) * f
+
+
+def drawn_off(frames: list[list[Any]], stored: StoredGame) -> tuple[int, int, int, float]:
+    """(frames compared, frames off the stored trajectory, frames drawn just before a flap pressed in their
+    segment, the largest distance off) for one game's drawn frames."""
+    ys, vs = stored.y_by_tick, stored.v_by_tick
     last = max(ys) if ys else -1
-    n = off = 0
+    n = off = before = 0
     worst = 0.0
     for _now, _game, _t, x, y, _v in frames:
-        i = int(np.floor(x))
-        if i < 0 or i > last or (x > i and i + 1 > last):
-            off += 1  # drawn beyond what the server stored: the page showed a future that did not happen
-            n += 1
-            continue
-        f = x - i
-        want = ys[i] if f == 0 else ys[i] + (ys[i + 1] - ys[i]) * f
-        d = abs(y - want)
         n += 1
-        if d > DRAWN_TOLERANCE:
-            off += 1
-            worst = max(worst, d)
-    return n, off, worst
+        i = int(np.floor(x))
+        f = x - i
+        if i < 0 or i > last or (f > 0 and i + 1 > last):
+            off += 1  # drawn beyond what the server stored: the page showed a future that did not happen
+            continue
+        d = abs(y - _between(ys[i], ys.get(i + 1, ys[i]), f))
+        if d <= DRAWN_TOLERANCE:
+            continue
+        if i - 1 in stored.flap_ticks and i - 1 in vs:
+            # the same segment without that flap: state i + 1 would be y_i + (v_(i-1) + g), not y_i + flap
+            unflapped = ys[i] + (vs[i - 1] + stored.gravity)
+            if abs(y - _between(ys[i], unflapped, f)) <= DRAWN_TOLERANCE:
+                before += 1
+                continue
+        off += 1
+        worst = max(worst, d)
+    return n, off, before, worst
 
 
 def add_game(c: Condition, frames: list[list[Any]], stored: StoredGame) -> None:
-    n, off, worst = drawn_off(frames, stored)
+    n, off, before, worst = drawn_off(frames, stored)
     c.games += 1
     c.frames += n
     c.frames_off += off
+    c.frames_before_press += before
     c.max_off = max(c.max_off, worst)
     c.games_equal += int(off == 0)
     c.flaps += stored.flaps
@@ -180,7 +205,8 @@ def table(conditions: list[Condition]) -> str:
         if ref is not None and c.success is not None and ref.success:
             succ += f" ({_ratio(c.success, ref.success)})"
         mis = _fmt(c.mispredictions_per_1000, ".1f")
-        eq = f"{c.games_equal}/{c.games} ({c.frames_off} of {c.frames})"
+        eq = f"{c.games_equal}/{c.games} ({c.frames_off} of {c.frames}"
+        eq += f"; {c.frames_before_press} before a press)" if c.frames_before_press else ")"
         flag = "" if c.finished else " (cut: time limit)"
         rows.append(
             f"| {c.label}{flag} | {_fmt(c.rtt_ms)} | {lat} | {len(c.latencies_ms)}"

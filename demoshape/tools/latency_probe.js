@@ -11,6 +11,7 @@
     frames: [], // [performance.now() after the draw, game id, drawn t, x, y, v]
     presses: [], // {at: keydown timeStamp, game, falling, response: ms to the first drawn rise, or null}
     games: [],
+    mispredictions: {}, // game id -> the page's count (window.demoshape.mispredictions, per game), if it has one
     playMs: 0, // time spent in play (the controller stops once it has `games` games and `minPlayMs` of play)
     done: false,
     config: null,
@@ -104,6 +105,7 @@
     const h = window.demoshape;
     if (!h) return;
     const game = h.gameId;
+    if (game && typeof h.mispredictions === "number") probe.mispredictions[game] = h.mispredictions;
     if (h.phase === "playing" && game && !sc.dead) {
       const b = sc.bird;
       probe.frames.push([now, game, b.t ?? null, b.x, b.y, b.v]);
