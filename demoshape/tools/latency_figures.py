@@ -51,6 +51,8 @@ class Condition:
     games_equal: int = 0
     frames: int = 0
     frames_off: int = 0
+    frames_beyond: int = 0
+    """Of the frames off: drawn past the last state the server stored (the game's end)."""
     frames_before_press: int = 0
     """Frames that showed, between states n + 1 and n + 2, the path without the flap stamped at n that was
     pressed a moment later (a page that answers within a frame bends the segment it is in): not a disagreement."""
@@ -92,6 +94,7 @@ class Condition:
             "games_stored_equals_drawn": self.games_equal,
             "frames_compared": self.frames,
             "frames_off": self.frames_off,
+            "frames_beyond": self.frames_beyond,
             "frames_before_press": self.frames_before_press,
             "max_off": self.max_off,
             "flaps": self.flaps,
@@ -125,12 +128,12 @@ def _between(a: float, b: float, f: float) -> float:
     return a if f == 0 else a + (b - a) * f
 
 
-def drawn_off(frames: list[list[Any]], stored: StoredGame) -> tuple[int, int, int, float]:
-    """(frames compared, frames off the stored trajectory, frames drawn just before a flap pressed in their
-    segment, the largest distance off) for one game's drawn frames."""
+def drawn_off(frames: list[list[Any]], stored: StoredGame) -> tuple[int, int, int, int, float]:
+    """(frames compared, frames off the stored trajectory, of them drawn past its end, frames drawn just before a
+    flap pressed in their segment, the largest distance off) for one game's drawn frames."""
     ys, vs = stored.y_by_tick, stored.v_by_tick
     last = max(ys) if ys else -1
-    n = off = before = 0
+    n = off = beyond = before = 0
     worst = 0.0
     for _now, _game, _t, x, y, _v in frames:
         n += 1
@@ -138,6 +141,7 @@ def drawn_off(frames: list[list[Any]], stored: StoredGame) -> tuple[int, int, in
         f = x - i
         if i < 0 or i > last or (f > 0 and i + 1 > last):
             off += 1  # drawn beyond what the server stored: the page showed a future that did not happen
+            beyond += 1
             continue
         d = abs(y - _between(ys[i], ys.get(i + 1, ys[i]), f))
         if d <= DRAWN_TOLERANCE:
@@ -150,11 +154,12 @@ def drawn_off(frames: list[list[Any]], stored: StoredGame) -> tuple[int, int, in
                 continue
         off += 1
         worst = max(worst, d)
-    return n, off, before, worst
+    return n, off, beyond, before, worst
 
 
 def add_game(c: Condition, frames: list[list[Any]], stored: StoredGame) -> None:
-    n, off, before, worst = drawn_off(frames, stored)
+    n, off, beyond, before, worst = drawn_off(frames, stored)
+    c.frames_beyond += beyond
     c.games += 1
     c.frames += n
     c.frames_off += off
@@ -206,6 +211,7 @@ def table(conditions: list[Condition]) -> str:
             succ += f" ({_ratio(c.success, ref.success)})"
         mis = _fmt(c.mispredictions_per_1000, ".1f")
         eq = f"{c.games_equal}/{c.games} ({c.frames_off} of {c.frames}"
+        eq += f", {c.frames_beyond} past the end" if c.frames_beyond else ""
         eq += f"; {c.frames_before_press} before a press)" if c.frames_before_press else ")"
         flag = "" if c.finished else " (cut: time limit)"
         rows.append(

@@ -29,15 +29,17 @@ def games(dash_server: LiveServer) -> list[str]:
     """Three bot games played through the real server (the ``demoshape bot`` command), ids by first episode."""
     done = subprocess.run(
         [sys.executable, "-m", "demoshape.cli", "bot", "--server", dash_server.url, "--games", "3",
-         "--concurrency", "3", "--player", PLAYER, "--skill", "0.7", "--max-ticks", "1200", "--json"],
+         "--concurrency", "3", "--player", PLAYER, "--skill", "0.9", "--max-ticks", "1200", "--json"],
         capture_output=True, text=True, timeout=300, check=False,
     )  # fmt: skip
     assert done.returncode == 0, done.stderr
     with httpx.Client(base_url=dash_server.url, timeout=10) as c:
         items = c.get("/api/demonstrations", params={"player": PLAYER, "limit": 500}).json()["items"]
-    ids = list(dict.fromkeys(i["game_id"] for i in items))
-    assert len(ids) == 3
-    return ids
+    ticks: dict[str, int] = {}
+    for i in items:
+        ticks[i["game_id"]] = max(ticks.get(i["game_id"], 0), i["start_tick"] + i["length"] - 1)
+    assert len(ticks) == 3
+    return sorted(ticks, key=lambda g: -ticks[g])  # the longest first
 
 
 def _stored(server: LiveServer, game_id: str) -> dict[int, dict[str, Any]]:
@@ -72,6 +74,7 @@ def _same(shown: dict[str, Any], want: dict[str, Any]) -> None:
 def test_a_link_steps_scrubs_and_shows_the_stored_state(page: Page, dash_server: LiveServer, games: list[str]) -> None:
     gid = games[0]
     stored = _stored(dash_server, gid)
+    assert max(stored) > 200, "the longest bot game is too short to step through"
     _login(page, dash_server, f"/dashboard/player.html#game={gid}&t=123")
     expect(page.locator("#tick")).to_have_text("123")
     expect(page.locator("#mismatch")).to_be_hidden()
