@@ -77,6 +77,7 @@ def _stored(base: str, game_id: str, deadline: float) -> dict[str, Any] | None:
 
 
 def run_condition(browser: Any, server_url: str, server_port: int, delay: Delay, plan: Plan, seed: int) -> Condition:
+    from playwright.sync_api import Error as PlaywrightError
     from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
     c = Condition(label=delay.label(), delay_ms=delay.ms, jitter_ms=delay.jitter_ms)
@@ -92,8 +93,14 @@ def run_condition(browser: Any, server_url: str, server_port: int, delay: Delay,
             page.fill("#name-input", f"latency-{uuid.uuid4().hex[:8]}")
             page.check("#consent-input")
             page.click("#name-submit")
-            page.wait_for_function("window.demoshape && window.demoshape.phase === 'ready'", timeout=30_000)
-            page.wait_for_function("window.__probe && window.__probe.drawHooked", timeout=10_000)
+            try:
+                page.wait_for_function("window.demoshape && window.demoshape.phase === 'ready'", timeout=30_000)
+                page.wait_for_function("window.__probe && window.__probe.drawHooked", timeout=30_000)
+            except PlaywrightError as err:  # the row is reported as not run, the run goes on
+                c.finished = False
+                hook = page.evaluate("() => window.__probe ? window.__probe.hookError || null : 'no probe'")
+                c.errors.append(f"the page did not get ready: {err.message.splitlines()[0]} (probe: {hook})")
+                return c
             page.evaluate(
                 "(c) => window.__probe.start(c)",
                 {"games": plan.games, "tubes": plan.tubes, "minPlayMs": plan.min_play_s * 1000, "seed": seed},

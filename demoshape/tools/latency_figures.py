@@ -213,7 +213,7 @@ def table(conditions: list[Condition]) -> str:
         eq = f"{c.games_equal}/{c.games} ({c.frames_off} of {c.frames}"
         eq += f", {c.frames_beyond} past the end" if c.frames_beyond else ""
         eq += f"; {c.frames_before_press} before a press)" if c.frames_before_press else ")"
-        flag = "" if c.finished else " (cut: time limit)"
+        flag = "" if c.finished else " (not finished: see the errors below)"
         rows.append(
             f"| {c.label}{flag} | {_fmt(c.rtt_ms)} | {lat} | {len(c.latencies_ms)}"
             f"{f' (+{c.unanswered} unanswered)' if c.unanswered else ''} | {succ} | {mis} | {eq} |"

@@ -127,13 +127,20 @@
     rng = probe.config.seed;
   };
 
-  import("/render.js").then((m) => {
-    const draw = m.Renderer.prototype.draw;
-    m.Renderer.prototype.draw = function drawAndWatch(sc) {
-      const out = draw.call(this, sc);
-      onFrame(sc, performance.now());
-      return out;
-    };
-    probe.drawHooked = true;
-  });
+  // The page's own renderer module (the same instance: one module per URL); retried if the import fails.
+  function hook(attempt) {
+    import("/render.js").then((m) => {
+      const draw = m.Renderer.prototype.draw;
+      m.Renderer.prototype.draw = function drawAndWatch(sc) {
+        const out = draw.call(this, sc);
+        onFrame(sc, performance.now());
+        return out;
+      };
+      probe.drawHooked = true;
+    }).catch((err) => {
+      probe.hookError = String(err);
+      if (attempt < 20) setTimeout(() => hook(attempt + 1), 500);
+    });
+  }
+  hook(0);
 })();
