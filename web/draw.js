@@ -80,12 +80,14 @@ function frame(now) {
     f.x.push(playing ? sc.bird.x : null);
     f.y.push(playing ? sc.bird.y : null);
     f.t.push(playing ? now : null);
+    f.blend.push(playing ? sc.bird.blend || 0 : null);
     if (f.deltas.length > FRAME_SAMPLES) {
       f.deltas.shift();
       f.draw.shift();
       f.x.shift();
       f.y.shift();
       f.t.shift();
+      f.blend.shift();
     }
   }
   lastFrame = now;
@@ -93,7 +95,7 @@ function frame(now) {
 }
 
 export function resetFrames() {
-  app.frames = { deltas: [], draw: [], x: [], y: [], t: [] };
+  app.frames = { deltas: [], draw: [], x: [], y: [], t: [], blend: [] };
   lastFrame = null;
 }
 

@@ -51,16 +51,18 @@ window.demoshape = {
   get predicted() { return app.game ? { ...app.game.pred.sim.state, k: app.game.pred.tube } : null; },
   get drawn() { return app.game && app.game.pred.lastDrawn ? { ...app.game.pred.lastDrawn } : null; },
   get stamps() { return app.game ? app.game.pred.stamps.slice() : []; },
+  get lastCorrection() { return app.game ? app.game.pred.lastCorrection : null; },
   get predictedCrash() { return app.game ? app.game.pred.crashAt : null; },
   /** The page's clock (fractional ticks) now. */
   get clock() { return app.buffer.tickAt(performance.now()); },
   get quietErrors() { return app.quietErrors; },
   get canvas() { return { css: [ui.canvas.clientWidth, ui.canvas.clientHeight], px: [ui.canvas.width, ui.canvas.height] }; },
-  /** rAF deltas (ms), draw times (ms) and the bird's drawn x (world units; null when not playing). */
+  /** rAF deltas (ms), draw times (ms), the bird's drawn x and y (world units; null when not playing), the
+   *  frame's time (ms) and the correction still blended into its y. */
   frames() {
     const f = app.frames;
     return { deltas: f.deltas.slice(), draw: f.draw.slice(), x: f.x.slice(), y: f.y.slice(), t: f.t.slice(),
-      tickRate: app.tickRate };
+      blend: f.blend.slice(), tickRate: app.tickRate };
   },
   resetFrames,
   /** Sends a raw protocol message, as a player could from the console (the tests use it for errors); an

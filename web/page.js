@@ -69,7 +69,7 @@ export const app = {
   errors: [],
   bannerTimer: null,
   hiddenPauses: 0,
-  frames: { deltas: [], draw: [], x: [], y: [], t: [] },
+  frames: { deltas: [], draw: [], x: [], y: [], t: [], blend: [] },
   ahead: 2, // how far ahead of the server's clock a stamp may be (hello)
   startFlap: false, // the key that started the game flapped at tick 0 (the prediction starts with it)
   quietErrors: 0, // harmless races (flap_ignored...): no banner

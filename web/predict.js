@@ -27,6 +27,7 @@ export class Prediction {
     this.corrections = 0;
     this.confirmed = 0;
     this.blend = null; // {dy, start}
+    this.lastCorrection = null; // {t: the server state's tick, dy: the drawn height's correction}
     this.lastDrawn = null;
     this.lastDrawnAt = 0;
   }
@@ -97,6 +98,7 @@ export class Prediction {
       if (Math.abs(dy) > 1e-9) {
         this.corrections += 1;
         this.blend = { dy, start: nowMs };
+        this.lastCorrection = { t: msg.t, dy };
       }
     }
     return "corrected";
@@ -118,10 +120,13 @@ export class Prediction {
     const out = b
       ? { t: i + f, x: a.x + (b.x - a.x) * f, y: a.y + (b.y - a.y) * f, v: a.v + (b.v - a.v) * f, dead: false }
       : { t: a.t, x: a.x, y: a.y, v: a.v, dead: false };
+    out.blend = 0; // how far the drawn bird still is from the corrected path (fading to 0)
     if (blend && this.blend) {
-      const left = 1 - (nowMs - this.blend.start) / BLEND_MS;
-      if (left > 0) out.y += this.blend.dy * left;
-      else this.blend = null;
+      const left = Math.min(1, 1 - (nowMs - this.blend.start) / BLEND_MS); // a frame's time may precede it
+      if (left > 0) {
+        out.blend = this.blend.dy * left;
+        out.y += out.blend;
+      } else this.blend = null;
     }
     return out;
   }

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import time
+from itertools import pairwise
 from pathlib import Path
 
 import pytest
@@ -233,7 +234,7 @@ def test_server_errors_are_shown_in_words(page: Page, live_server: LiveServer) -
     page.click("#name-submit")
     expect(page.locator("#name-error")).to_contain_text("enter a name")
     enter_name(page, _unique("Emmy"))
-    page.evaluate("window.demoshape.send({type: 'flap'})")  # no game yet
+    page.evaluate("window.demoshape.send({type: 'pause'})")  # no game yet
     expect(page.locator("#banner")).to_contain_text("no game running")
     page.evaluate("window.demoshape.send({type: 'warp'})")
     expect(page.locator("#banner")).to_contain_text("unknown message type 'warp'")
@@ -270,3 +271,129 @@ def test_phone_tap_flaps_and_the_canvas_is_crisp(
         check_replays(live_server, hook(page, "gameId"))
     finally:
         context.close()
+
+
+# --- prediction (protocol v2) ------------------------------------------------------------------------------
+
+SHOTS = Path("/work/wt/shots/i10-auth")
+
+PRESS_WHILE_FALLING = """() => new Promise(resolve => {
+  const h = window.demoshape;
+  const giveUp = performance.now() + 10000;
+  let prev = null;
+  const wait = () => {
+    const d = h.drawn;
+    if (performance.now() > giveUp) { resolve(null); return; }
+    const next = h.predicted && h.tubes.find((t) => t[0] === h.predicted.k);
+    const aim = next ? next[2] : 100;  // below the next window's middle and falling: a flap keeps it alive
+    if (h.phase === "playing" && d && prev && d.v < 0 && d.y < prev.y && d.y < aim && h.state.t > 8) {
+      const before = h.drawn;
+      const flaps = h.stamps.length;
+      const sent = performance.now();
+      window.dispatchEvent(new KeyboardEvent("keydown", {code: "Space", key: " "}));
+      if (h.stamps.length === flaps) { prev = null; requestAnimationFrame(wait); return; }  // this tick flapped
+      const stamp = h.stamps[h.stamps.length - 1];
+      requestAnimationFrame(() => {  // the page's own frame callback runs first: this sees the frame drawn
+        const next = h.drawn;
+        const drawnMs = performance.now() - sent;
+        const poll = () => h.state.a >= stamp
+          ? resolve({before, next, stamp, drawnMs, ackMs: performance.now() - sent})
+          : setTimeout(poll, 2);
+        poll();
+      });
+      return;
+    }
+    prev = d;
+    requestAnimationFrame(wait);
+  };
+  wait();
+})"""
+
+
+def _start(page: Page, url: str, name: str) -> None:
+    errors: list[str] = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.goto(f"{url}/")
+    wait_phase(page, "name")
+    enter_name(page, _unique(name))
+    page.keyboard.press("Space")
+    wait_phase(page, "playing")
+    page.demoshape_errors = errors  # type: ignore[attr-defined]
+
+
+def test_prediction_draws_the_flap_in_the_next_frame_over_a_slow_network(page: Page, live_server: LiveServer) -> None:
+    """100 ms each way: the server's answer takes a round trip and more, yet the drawn bird rises in the very
+    next frame; with a constant delay inside the window nothing is mispredicted, and the stored game's flaps are
+    exactly the ticks the page stamped."""
+    from demoshape.tools.delay_proxy import Delay, DelayProxy
+
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    with DelayProxy(live_server.port, Delay(100.0)) as proxy:
+        _start(page, proxy.url, "Far")
+        results = []
+        for _ in range(3):
+            r = page.evaluate(PRESS_WHILE_FALLING)
+            assert r is not None, "the bird never fell"
+            results.append(r)
+            if len(results) == 1:
+                page.screenshot(path=SHOTS / "prediction-100ms-one-way.png")
+            page.wait_for_timeout(400)
+        for r in results:
+            assert r["next"]["y"] > r["before"]["y"], r  # rising in the frame after the key
+            assert r["drawnMs"] < 100, r  # one frame (a loaded machine's frames are slow)
+            assert r["ackMs"] > 200, r  # while the server's acknowledgement took a round trip and more
+        game_id = hook(page, "gameId")
+        stamps = hook(page, "stamps")
+        page.evaluate("window.demoshape.send({type: 'end'})")
+        wait_phase(page, "over")
+        assert hook(page, "mispredictions") == 0 and hook(page, "confirmed") > 20
+    game = check_replays(live_server, game_id)
+    assert game["flap_ticks"] == stamps  # applied at the ticks the player saw, a round trip late
+    assert game["meta"]["rewinds"] >= len(results) and game["meta"]["late_flaps"] == 0
+    assert page.demoshape_errors == []  # type: ignore[attr-defined]
+
+
+def test_a_flap_beyond_the_window_is_a_misprediction_corrected_smoothly(page: Page, live_server: LiveServer) -> None:
+    """A flap stamped too far back (sent here by hand) is applied by the server at its own tick: the page did
+    not predict it, sees the difference in the next state, re-simulates from it and glides there; the count
+    reaches the stored game's metadata."""
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    _start(page, live_server.url, "Wrong")
+    page.wait_for_function("window.demoshape.state && window.demoshape.state.t > 20")
+    page.evaluate("window.demoshape.resetFrames()")
+    before = hook(page, "drawn")
+    page.evaluate("window.demoshape.send({type: 'flap', t: 1})")  # stamps only grow: 1 > the start flap's 0
+    page.wait_for_function("window.demoshape.corrections > 0", timeout=5000)
+    page.wait_for_timeout(40)
+    page.screenshot(path=SHOTS / "correction-mid-blend.png")
+    assert hook(page, "mispredictions") >= 1
+    page.wait_for_timeout(300)
+    after = hook(page, "drawn")
+    assert after["y"] > before["y"] - 10  # the server's flap is followed: the bird rose instead of falling
+    frames = page.evaluate("window.demoshape.frames()")
+    dy = hook(page, "lastCorrection")["dy"]
+    assert abs(dy) > 1.0  # a visible correction: the page had drawn the bird falling
+    offsets = [b for b in frames["blend"] if b]
+    # not a jump: the drawn bird glides from the old path to the new over several frames, the offset fading
+    assert len(offsets) >= 3 and abs(offsets[0]) <= abs(dy), offsets
+    assert all(abs(b1) <= abs(b0) for b0, b1 in pairwise(offsets)), offsets
+    game_id = hook(page, "gameId")
+    wait_phase(page, "over", timeout=20)
+    game = check_replays(live_server, game_id)
+    assert game["meta"]["late_flaps"] == 1
+    assert game["meta"]["client"]["mispredictions"] >= 1 and game["meta"]["client"]["corrections"] >= 1
+
+
+def test_a_flap_that_crosses_the_over_shows_no_banner(page: Page, live_server: LiveServer) -> None:
+    """The race of the old page: a key pressed as the game ended reaches the server after it; the server says
+    flap_ignored (harmless) and the Game over card stays clean (it used to carry a red "no game running")."""
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    _start(page, live_server.url, "Late")
+    wait_phase(page, "over", timeout=20)
+    page.evaluate("window.demoshape.send({type: 'flap', t: 999})")  # what the late key sends, in flight
+    page.wait_for_function("window.demoshape.quietErrors === 1")
+    page.wait_for_timeout(300)
+    assert [e["code"] for e in hook(page, "errors")] == ["flap_ignored"]
+    expect(page.locator("#banner")).to_be_hidden()
+    expect(page.locator("#screen-over")).to_be_visible()
+    page.screenshot(path=SHOTS / "late-flap-no-banner.png")
