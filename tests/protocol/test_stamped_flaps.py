@@ -192,3 +192,23 @@ def test_client_stats_go_into_the_stored_metadata(server: LiveServer) -> None:
     with server.client() as c:
         meta = c.get(f"/api/games/{game_id}").json()["meta"]
     assert meta["client"] == {"mispredictions": 2, "corrections": 3, "flaps": 7}
+
+
+def test_a_stamped_end_runs_the_game_on_to_the_tick_the_player_saw(server: LiveServer) -> None:
+    """A predicting page draws up to 2 ticks ahead of the server's clock; its ``end`` names the tick it drew, so
+    the game runs on to that tick (never further than 2 ahead) and all that was drawn is stored."""
+
+    async def main() -> tuple[dict[str, Any], dict[str, Any], int]:
+        ws, game = await open_game(server.play_url(server.session("ender")))
+        st = await _state(ws, 5)
+        await ws.send(f'{{"type":"end","t":{st["t"] + 2}}}')
+        while (msg := await recv_json(ws))["type"] != "over":
+            pass
+        await recv_type(ws, "stored")
+        await ws.close()
+        return game, msg, st["t"]
+
+    game, over, seen = asyncio.run(main())
+    assert over["reason"] == "ended" and over["ticks"] >= seen + 2
+    g = _stored_replays(server, game)
+    assert g["n_ticks"] == over["ticks"]
