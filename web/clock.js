@@ -15,9 +15,12 @@ export class StateBuffer {
     this.states = [];
     this.offset = null;
     this.jitter = 0;
+    this.smooth = null; // the page's clock (fractional ticks) at local time smoothAt
+    this.smoothAt = 0;
   }
 
   reset(state, nowMs) {
+    this.smooth = null;
     this.states = [state];
     this.offset = nowMs - state.t * this.period;
     this.jitter = 0;
@@ -38,9 +41,38 @@ export class StateBuffer {
     if (this.states.length > 64) this.states.splice(0, this.states.length - 64);
   }
 
-  /** The page's clock at local time `nowMs`, in (fractional) ticks; null before the first state. */
+  /** Where the states' arrivals put the page's clock at local time `nowMs` (fractional ticks); null before
+   *  the first state. It moves in small steps as arrivals come earlier or later: see `clock`. */
   tickAt(nowMs) {
     return this.offset === null ? null : (nowMs - this.offset) / this.period;
+  }
+
+  /**
+   * The page's clock as drawn and as stamped: it runs at the tick rate and is steered toward `tickAt` by at
+   * most 10 % of its rate (a few hundredths of a tick per frame), so the bird never stutters when an arrival
+   * moves the estimate; a gap of more than 3 ticks (a stall, a resume) is crossed at once.
+   */
+  clock(nowMs) {
+    const target = this.tickAt(nowMs);
+    if (target === null) {
+      this.smooth = null;
+      return null;
+    }
+    if (this.smooth === null || this.smooth === undefined) return this._snap(target, nowMs);
+    const dt = (nowMs - this.smoothAt) / this.period;
+    if (dt <= 0) return this.smooth; // the same frame, or a timestamp from before it
+    const free = this.smooth + dt;
+    if (Math.abs(target - free) > 3) return this._snap(target, nowMs);
+    const steer = Math.max(-0.1 * dt, Math.min(0.1 * dt, 0.25 * (target - free)));
+    this.smooth = free + steer;
+    this.smoothAt = nowMs;
+    return this.smooth;
+  }
+
+  _snap(target, nowMs) {
+    this.smooth = target;
+    this.smoothAt = nowMs;
+    return target;
   }
 
   delayTicks() {

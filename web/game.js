@@ -54,7 +54,7 @@ window.demoshape = {
   get lastCorrection() { return app.game ? app.game.pred.lastCorrection : null; },
   get predictedCrash() { return app.game ? app.game.pred.crashAt : null; },
   /** The page's clock (fractional ticks) now. */
-  get clock() { return app.buffer.tickAt(performance.now()); },
+  get clock() { return app.buffer.clock(performance.now()); },
   get quietErrors() { return app.quietErrors; },
   get canvas() { return { css: [ui.canvas.clientWidth, ui.canvas.clientHeight], px: [ui.canvas.width, ui.canvas.height] }; },
   /** rAF deltas (ms), draw times (ms), the bird's drawn x and y (world units; null when not playing), the

@@ -150,7 +150,7 @@ export function endMessage() {
 /** The page's clock in ticks (null before the first state): the tick a key press is stamped with. */
 export function clockTick(now) {
   const g = app.game;
-  const c = app.buffer.tickAt(now);
+  const c = app.buffer.clock(now);
   return c === null ? (g ? g.state.t : 0) : c;
 }
 

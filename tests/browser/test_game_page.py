@@ -103,9 +103,9 @@ def test_play_record_replay_and_restart(page: Page, live_server: LiveServer, scr
     page.screenshot(path=screenshots / "4-overlay-on.png")
     page.locator("#overlay-toggle").uncheck()
     assert hook(page, "overlay") is False
-    fly(page, tubes=2)
-    # keys mashed right at the crash do not restart: Space pressed in the very frame the page shows "over"
-    # (in the page, so that a slow machine cannot stretch the gap past the restart lock)
+    # keys mashed right at the crash do not restart: Space pressed in the very frame the page shows "over",
+    # watched from before the crash (in the page, so that a slow machine cannot stretch the gap past the
+    # restart lock); nobody flaps any more, so the bird falls
     assert page.evaluate(MASH_AT_CRASH) == "over"
     assert hook(page, "lastOver")["game_id"] == second
     page.wait_for_timeout(300)
@@ -335,9 +335,7 @@ def test_prediction_draws_the_flap_in_the_next_frame_over_a_slow_network(page: P
             r = page.evaluate(PRESS_WHILE_FALLING)
             assert r is not None, "the bird never fell"
             results.append(r)
-            if len(results) == 1:
-                page.screenshot(path=SHOTS / "prediction-100ms-one-way.png")
-            page.wait_for_timeout(400)
+        page.screenshot(path=SHOTS / "prediction-100ms-one-way.png")
         for r in results:
             assert r["next"]["y"] > r["before"]["y"], r  # rising in the frame after the key
             assert r["drawnMs"] < 100, r  # one frame (a loaded machine's frames are slow)
