@@ -283,7 +283,7 @@ PRESS_WHILE_FALLING = """() => new Promise(resolve => {
   let prev = null;
   const wait = () => {
     const d = h.drawn;
-    if (performance.now() > giveUp) { resolve(null); return; }
+    if (performance.now() > giveUp) { resolve({failed: h.phase, drawn: d, state: h.state}); return; }
     const next = h.predicted && h.tubes.find((t) => t[0] === h.predicted.k);
     const aim = next ? next[2] : 100;  // below the next window's middle and falling: a flap keeps it alive
     if (h.phase === "playing" && d && prev && d.v < 0 && d.y < prev.y && d.y < aim && h.state.t > 8) {
@@ -331,10 +331,17 @@ def test_prediction_draws_the_flap_in_the_next_frame_over_a_slow_network(page: P
     with DelayProxy(live_server.port, Delay(100.0)) as proxy:
         _start(page, proxy.url, "Far")
         results = []
-        for _ in range(3):
+        deadline = time.monotonic() + 60
+        while len(results) < 3 and time.monotonic() < deadline:
             r = page.evaluate(PRESS_WHILE_FALLING)
-            assert r is not None, "the bird never fell"
+            if "failed" in r:  # the bird hit a tube (the simple aim is no player): play on in a new game
+                assert r["failed"] == "over", r
+                page.wait_for_timeout(700)
+                page.keyboard.press("Space")
+                wait_phase(page, "playing")
+                continue
             results.append(r)
+        assert len(results) == 3
         page.screenshot(path=SHOTS / "prediction-100ms-one-way.png")
         for r in results:
             assert r["next"]["y"] > r["before"]["y"], r  # rising in the frame after the key
@@ -342,12 +349,14 @@ def test_prediction_draws_the_flap_in_the_next_frame_over_a_slow_network(page: P
             assert r["ackMs"] > 200, r  # while the server's acknowledgement took a round trip and more
         game_id = hook(page, "gameId")
         stamps = hook(page, "stamps")
-        page.evaluate("window.demoshape.send({type: 'end'})")
+        if hook(page, "phase") == "playing":
+            page.evaluate("window.demoshape.send({type: 'end'})")
         wait_phase(page, "over")
         assert hook(page, "mispredictions") == 0 and hook(page, "confirmed") > 20
     game = check_replays(live_server, game_id)
     assert game["flap_ticks"] == stamps  # applied at the ticks the player saw, a round trip late
-    assert game["meta"]["rewinds"] >= len(results) and game["meta"]["late_flaps"] == 0
+    # each flap but the start's reached the server a round trip after its tick: applied there, by re-simulation
+    assert game["meta"]["rewinds"] == len(stamps) - 1 and game["meta"]["late_flaps"] == 0
     assert page.demoshape_errors == []  # type: ignore[attr-defined]
 
 
