@@ -186,7 +186,7 @@ def test_a_withdrawal_deletes_marks_and_is_idempotent(client: TestClient) -> Non
     assert "ann played well" not in text and "game-ann" not in text and '"ann"' not in text
     entry = client.get("/api/audit", params={"action": "withdrawal"}, headers=AUTH).json()["items"][0]
     assert entry["target"] == f"withdrawal:{done['id']}" and entry["after"]["episodes"] == len(ANN)
-    socket = client.websocket_connect(f"/api/play?session={session['session_id']}&token={session['token']}")
+    socket = client.websocket_connect(f"/api/play?v=2&session={session['session_id']}&token={session['token']}")
     with socket as ws:
         assert ws.receive_json()["error"]["code"] == "invalid_token"  # the session is gone
 
@@ -245,7 +245,7 @@ def test_a_withdrawal_by_session_or_player_id(client: TestClient) -> None:
 
 def test_a_withdrawal_during_a_live_game_stops_it_and_leaves_nothing(client: TestClient) -> None:
     s = new_session(client, "erin")
-    with client.websocket_connect(f"/api/play?session={s['session_id']}&token={s['token']}") as ws:
+    with client.websocket_connect(f"/api/play?v=2&session={s['session_id']}&token={s['token']}") as ws:
         assert ws.receive_json()["type"] == "hello"
         ws.send_text('{"type":"start"}')
         game_id = ws.receive_json()["game_id"]

@@ -79,7 +79,7 @@ def _workflow(
     body = File(payload=io.BytesIO(demos_format.dumps(demos).encode()), mime_type="application/x-ndjson")
     imported = demonstrations_import_jsonl.sync(client=client, body=body)
     assert isinstance(imported, Imported) and imported.imported == len(demos)
-    page = demonstrations_list_demonstrations.sync(client=anonymous, success=True, limit=500)
+    page = demonstrations_list_demonstrations.sync(client=client, success=True, limit=500)
     assert isinstance(page, DemonstrationPage) and page.total == sum(d.success for d in demos)
 
     submitted = jobs_submit_analysis.sync(client=client, body=AnalysisIn(radii=[2.0]))

@@ -51,7 +51,7 @@ async function loadList() {
     const total = (await api(`/api/demonstrations${qs(f)}`)).total;
     const page_ = await api(`/api/demonstrations${qs({ ...f, limit: 25, offset: Math.max(0, total - 25) })}`);
     const rows = page_.items.reverse().map((d) => [
-      el("code", {}, d.episode_id), d.player, d.source, d.success ? "yes" : "no", fmt(d.length), when(d.created_at),
+      el("a", { href: `player.html#episode=${encodeURIComponent(d.episode_id)}` }, el("code", {}, d.episode_id)), d.player, d.source, d.success ? "yes" : "no", fmt(d.length), when(d.created_at),
       labelBadge(d.label), el("button", { type: "button", class: "small", dataset: { label: d.episode_id },
         onclick: () => editor.edit(d) }, "Label…")]);
     listBody.replaceChildren(el("p", { class: "muted" }, `${fmt(total)} matching episodes; the latest 25:`),

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Any, Literal
 
 from pydantic import BaseModel, Field
 
@@ -78,3 +78,6 @@ class GameOut(BaseModel):
     episodes: int
     started_at: str | None = Field(description="ISO 8601")
     ended_at: str | None = Field(description="ISO 8601")
+    meta: dict[str, Any] | None = Field(
+        None, description="How it was played (protocol v2: window, late flaps, rewinds, the client's counts)"
+    )

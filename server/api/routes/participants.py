@@ -142,7 +142,7 @@ def _play_session(request: Request, db: DbDep, hub: HubDep, settings: Settings, 
         token=token,
         player=p.panel_id,
         source="human",
-        play_path=f"/api/play?session={session_id}&token=<token>",
+        play_path=f"/api/play?v=2&session={session_id}&token=<token>",
         tick_rate=settings.tick_rate,
     )
 

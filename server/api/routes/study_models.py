@@ -179,7 +179,7 @@ class JoinIn(Strict):
 
 class PlaySessionOut(BaseModel):
     session_id: str
-    token: str = Field(description="Opens /api/play?session=<id>&token=<token>; shown only once")
+    token: str = Field(description="Opens /api/play?v=2&session=<id>&token=<token>; shown only once")
     player: str
     source: str
     play_path: str

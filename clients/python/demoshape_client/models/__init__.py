@@ -58,6 +58,7 @@ from .figure_out import FigureOut
 from .figure_out_data_item import FigureOutDataItem
 from .figure_out_layout import FigureOutLayout
 from .game_out import GameOut
+from .game_out_meta_type_0 import GameOutMetaType0
 from .game_out_physics import GameOutPhysics
 from .game_out_source import GameOutSource
 from .health_out import HealthOut
@@ -95,6 +96,11 @@ from .player_count_source import PlayerCountSource
 from .players_out import PlayersOut
 from .progress_out import ProgressOut
 from .radius_summary import RadiusSummary
+from .replay_episode import ReplayEpisode
+from .replay_episode_trajectory import ReplayEpisodeTrajectory
+from .replay_out import ReplayOut
+from .replay_out_physics import ReplayOutPhysics
+from .replay_out_source import ReplayOutSource
 from .results_document import ResultsDocument
 from .results_document_analyses_item import ResultsDocumentAnalysesItem
 from .results_document_conditions_item import ResultsDocumentConditionsItem
@@ -212,6 +218,7 @@ __all__ = (
     "FigureOutDataItem",
     "FigureOutLayout",
     "GameOut",
+    "GameOutMetaType0",
     "GameOutPhysics",
     "GameOutSource",
     "HealthOut",
@@ -249,6 +256,11 @@ __all__ = (
     "PlaySessionOut",
     "ProgressOut",
     "RadiusSummary",
+    "ReplayEpisode",
+    "ReplayEpisodeTrajectory",
+    "ReplayOut",
+    "ReplayOutPhysics",
+    "ReplayOutSource",
     "ResultsDocument",
     "ResultsDocumentAnalysesItem",
     "ResultsDocumentConditionsItem",

@@ -9,9 +9,11 @@ from attrs import field as _attrs_field
 from ..types import UNSET, Unset
 
 from ..models.game_out_source import GameOutSource
+from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
+  from ..models.game_out_meta_type_0 import GameOutMetaType0
   from ..models.game_out_physics import GameOutPhysics
 
 
@@ -39,6 +41,8 @@ class GameOut:
             episodes (int):
             started_at (None | str): ISO 8601
             ended_at (None | str): ISO 8601
+            meta (GameOutMetaType0 | None | Unset): How it was played (protocol v2: window, late flaps, rewinds, the
+                client's counts)
      """
 
     game_id: str
@@ -53,6 +57,7 @@ class GameOut:
     episodes: int
     started_at: None | str
     ended_at: None | str
+    meta: GameOutMetaType0 | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
 
@@ -60,6 +65,7 @@ class GameOut:
 
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.game_out_meta_type_0 import GameOutMetaType0 # noqa: PLC0415
         from ..models.game_out_physics import GameOutPhysics # noqa: PLC0415
         game_id = self.game_id
 
@@ -91,6 +97,14 @@ class GameOut:
         ended_at: None | str
         ended_at = self.ended_at
 
+        meta: dict[str, Any] | None | Unset
+        if isinstance(self.meta, Unset):
+            meta = UNSET
+        elif isinstance(self.meta, GameOutMetaType0):
+            meta = self.meta.to_dict()
+        else:
+            meta = self.meta
+
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
@@ -108,6 +122,8 @@ class GameOut:
             "started_at": started_at,
             "ended_at": ended_at,
         })
+        if meta is not UNSET:
+            field_dict["meta"] = meta
 
         return field_dict
 
@@ -115,6 +131,7 @@ class GameOut:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.game_out_meta_type_0 import GameOutMetaType0 # noqa: PLC0415
         from ..models.game_out_physics import GameOutPhysics # noqa: PLC0415
         d = dict(src_dict)
         game_id = d.pop("game_id")
@@ -172,6 +189,26 @@ class GameOut:
         ended_at = _parse_ended_at(d.pop("ended_at"))
 
 
+        def _parse_meta(data: object) -> GameOutMetaType0 | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                meta_type_0 = GameOutMetaType0.from_dict(data)
+
+
+
+                return meta_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(GameOutMetaType0 | None | Unset, data)
+
+        meta = _parse_meta(d.pop("meta", UNSET))
+
+
         game_out = cls(
             game_id=game_id,
             session_id=session_id,
@@ -185,6 +222,7 @@ class GameOut:
             episodes=episodes,
             started_at=started_at,
             ended_at=ended_at,
+            meta=meta,
         )
 
 

@@ -23,7 +23,7 @@ class PlaySessionOut:
     """ 
         Attributes:
             session_id (str):
-            token (str): Opens /api/play?session=<id>&token=<token>; shown only once
+            token (str): Opens /api/play?v=2&session=<id>&token=<token>; shown only once
             player (str):
             source (str):
             play_path (str):
