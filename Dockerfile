@@ -1,24 +1,29 @@
-# The recording server: demoshape serve on 0.0.0.0:8000, as an unprivileged user.
-FROM python:3.11-slim
+# The recording server: demoshape serve on 0.0.0.0:8000, as an unprivileged user, from a normal (non-editable)
+# install. The Python packages come from a wheelhouse built beside this file (no package index is asked):
+#   python -m pip wheel -w build/wheelhouse .      # the package and every dependency, as wheels
+#   docker build -t demoshape .                    # or: docker compose build
+# PYTHON_IMAGE is the base (python:3.11-slim from Docker Hub; scripts/deploy-test passes a stand-in built from
+# Debian packages where the Hub cannot be reached). See docs/operations.md, "Deploy".
+ARG PYTHON_IMAGE=python:3.11-slim
 
+FROM ${PYTHON_IMAGE} AS install
+ENV PIP_NO_CACHE_DIR=1 \
+    PIP_DISABLE_PIP_VERSION_CHECK=1
+COPY build/wheelhouse /wheelhouse
+# A virtual environment that the final stage copies whole: no wheel, no source and no pip stay behind (the
+# bytecode pip compiled does: it saves every start compiling numpy, scipy and the server).
+RUN python -m venv /opt/demoshape \
+ && /opt/demoshape/bin/pip install --no-index --find-links /wheelhouse demoshape \
+ && /opt/demoshape/bin/pip uninstall -y pip
+
+FROM ${PYTHON_IMAGE}
 ENV PYTHONDONTWRITEBYTECODE=1 \
     PYTHONUNBUFFERED=1 \
-    PIP_NO_CACHE_DIR=1 \
-    PIP_DISABLE_PIP_VERSION_CHECK=1 \
+    PATH=/opt/demoshape/bin:$PATH \
     DEMOSHAPE_DATA_DIR=/data \
     NUMBA_CACHE_DIR=/tmp/numba
-
-WORKDIR /src
-COPY pyproject.toml README.md ./
-COPY demoshape ./demoshape
-COPY server ./server
-COPY storage ./storage
-COPY web ./web
-# A normal install: web/ and the Alembic migrations are package data, so site-packages holds all the server needs
-# (tests/hardening/test_deploy.py serves and migrates from such an install). The sources go; nothing shadows it.
-RUN pip install . \
- && cd / && rm -rf /src \
- && useradd --system --uid 10001 --home-dir /data --shell /usr/sbin/nologin demoshape \
+COPY --from=install /opt/demoshape /opt/demoshape
+RUN useradd --system --uid 10001 --home-dir /data --shell /usr/sbin/nologin demoshape \
  && mkdir -p /data && chown demoshape /data
 
 WORKDIR /data

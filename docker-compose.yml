@@ -1,10 +1,12 @@
 # The recording server and its PostgreSQL: `docker compose up -d` (see docs/operations.md, "Deploy").
 # Required: DEMOSHAPE_RESEARCHER_TOKEN and POSTGRES_PASSWORD (e.g. in a .env file next to this one).
+# Build the wheelhouse first (`python -m pip wheel -w build/wheelhouse .`): the image installs from it.
+# Ports are published on 127.0.0.1 only: put a TLS proxy on the host in front of them.
 name: demoshape
 
 services:
   db:
-    image: postgres:15
+    image: ${POSTGRES_IMAGE:-postgres:15}
     restart: unless-stopped
     environment:
       POSTGRES_USER: demoshape
@@ -20,8 +22,11 @@ services:
       start_period: 10s
 
   app:
-    build: .
-    image: demoshape:latest
+    build:
+      context: .
+      args:
+        PYTHON_IMAGE: ${PYTHON_IMAGE:-python:3.11-slim}
+    image: ${DEMOSHAPE_IMAGE:-demoshape:latest}
     restart: unless-stopped
     depends_on:
       db:
@@ -34,7 +39,7 @@ services:
       DEMOSHAPE_CORS_ORIGINS: ${DEMOSHAPE_CORS_ORIGINS:-}
       DEMOSHAPE_LOG_LEVEL: ${DEMOSHAPE_LOG_LEVEL:-warning}
     ports:
-      - "${DEMOSHAPE_PORT:-8000}:8000"
+      - "127.0.0.1:${DEMOSHAPE_PORT:-8000}:8000"
     healthcheck:
       test: ["CMD", "python", "-c", "import sys, urllib.request; sys.exit(urllib.request.urlopen('http://127.0.0.1:8000/api/health', timeout=2).status != 200)"]
       interval: 10s

@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING, Any, TypeVar, cast
 from alembic import command
 from alembic.config import Config
 from sqlalchemy import CursorResult, Engine, Executable, create_engine, event, inspect, text
+from sqlalchemy.exc import OperationalError
 from sqlalchemy.orm import Session, sessionmaker
 
 if TYPE_CHECKING:
@@ -95,3 +96,20 @@ def downgrade(engine: Engine, revision: str) -> None:
     with engine.begin() as conn:
         cfg.attributes["connection"] = conn
         command.downgrade(cfg, revision)
+
+
+class DatabaseUnreachable(RuntimeError):
+    """The database named by a URL does not answer; the message is one line naming its host (never the password)."""
+
+
+def check_reachable(engine: Engine) -> None:
+    """Connects once and raises :class:`DatabaseUnreachable` if that fails, so a server started with a wrong URL
+    exits with one clear line instead of a traceback from deep inside its startup."""
+    try:
+        with engine.connect() as conn:
+            conn.execute(text("SELECT 1"))
+    except OperationalError as e:
+        url = engine.url
+        where = f"{url.host}:{url.port or 'default port'}/{url.database}" if url.host else str(url.database)
+        reason = str(e.orig or e).strip().splitlines()[0]
+        raise DatabaseUnreachable(f"cannot reach the {url.get_backend_name()} database at {where}: {reason}") from None

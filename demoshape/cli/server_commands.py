@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import sys
 from typing import Any
 
 
@@ -56,6 +57,8 @@ def _serve(args: argparse.Namespace) -> int:
     from demoshape.server.app import create_app
 
     settings = settings_from(args)
+    if not _database_answers(settings.resolved_database_url()):
+        return 2
     app = create_app(settings)
     uvicorn.run(
         app,
@@ -75,3 +78,21 @@ def _worker(args: argparse.Namespace) -> int:
 
     worker_main(settings_from(args).worker_config())
     return 0
+
+
+def _database_answers(url: str) -> bool:
+    """Whether the database answers; if not, says so in one line on stderr (a container with a wrong URL then
+    exits with that line, not with the startup's traceback). SQLite is left to the startup, which makes its folder."""
+    if url.startswith("sqlite"):
+        return True
+    from demoshape.storage.db import DatabaseUnreachable, check_reachable, make_engine
+
+    engine = make_engine(url)
+    try:
+        check_reachable(engine)
+    except DatabaseUnreachable as e:
+        print(f"demoshape serve: {e}", file=sys.stderr)
+        return False
+    finally:
+        engine.dispose()
+    return True
