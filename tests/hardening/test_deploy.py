@@ -62,8 +62,12 @@ def test_the_build_context_is_the_wheelhouse_only() -> None:
     patterns = [ln for ln in (ROOT / ".dockerignore").read_text().splitlines() if ln and not ln.startswith("#")]
     assert patterns == ["*", "!build/wheelhouse"]
     copies = [ln.split()[1:] for ln in DOCKERFILE.read_text().splitlines() if ln.startswith("COPY ")]
-    assert copies == [["build/wheelhouse", "/wheelhouse"], ["--from=install", "/opt/demoshape", "/opt/demoshape"]]
-    assert "--no-index --find-links /wheelhouse demoshape" in DOCKERFILE.read_text()
+    assert copies == [
+        ["build/wheelhouse/deps", "/wheelhouse/deps"],
+        ["build/wheelhouse/app", "/wheelhouse/app"],
+        ["--from=install", "/opt/demoshape", "/opt/demoshape"],
+    ]
+    assert DOCKERFILE.read_text().count("pip install --no-index") == 2
 
 
 def test_an_unreachable_database_is_one_line_naming_its_host_not_its_password() -> None:
