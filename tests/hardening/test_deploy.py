@@ -50,6 +50,7 @@ def test_the_images_default_to_docker_hubs_and_ports_stay_on_loopback() -> None:
     compose = yaml.safe_load(COMPOSE.read_text())
     app, db = compose["services"]["app"], compose["services"]["db"]
     assert db["image"] == "${POSTGRES_IMAGE:-postgres:15}"
+    assert compose["services"]["proxy"]["image"] == "${HAPROXY_IMAGE:-haproxy:2.6}"
     assert app["build"]["args"]["PYTHON_IMAGE"] == "${PYTHON_IMAGE:-python:3.11-slim}"
     assert all(str(p).startswith("127.0.0.1:") for s in compose["services"].values() for p in s.get("ports", []))
     lines = [ln for ln in DOCKERFILE.read_text().splitlines() if ln.strip() and not ln.startswith("#")]
