@@ -32,6 +32,9 @@ following the states' arrival (so a flap reaches the server about one round trip
 FLAP_AHEAD = 2
 """How many ticks ahead of the game's clock a stamp may be (a client clock a little fast): applied when the
 clock gets there. Further ahead: ``flap_in_future``."""
+END_AHEAD = 4
+"""How many ticks a stamped ``end`` may run a game on: a predicting page draws up to 2 ticks ahead of its clock,
+which may itself be a little ahead of the game's; the game runs on to the drawn tick so that it is stored."""
 
 CLIENT_TYPES = ("start", "flap", "pause", "resume", "end", "ping", "stats")
 """What a client may send (``docs/protocol.md``, "Client -> server messages")."""

@@ -15,7 +15,7 @@
 import { resetFrames, startDrawing } from "./draw.js";
 import { installInput, setOverlay } from "./input.js";
 import { app, setPhase, ui, updateCounts } from "./page.js";
-import { endMessage, onClose, onMessage } from "./phases.js";
+import { endMessage, onClose, onMessage, STAMP_LEAD } from "./phases.js";
 import { onSocket, send } from "./socket.js";
 
 onSocket({ message: onMessage, close: onClose });
@@ -56,6 +56,8 @@ window.demoshape = {
   /** The page's clock (fractional ticks) now. */
   get clock() { return app.buffer.clock(performance.now()); },
   get quietErrors() { return app.quietErrors; },
+  /** How a press maps to a tick: "now" (rises in the next frame) or "seen" (?stamp=seen: stored == drawn). */
+  get stampMode() { return STAMP_LEAD ? "seen" : "now"; },
   get canvas() { return { css: [ui.canvas.clientWidth, ui.canvas.clientHeight], px: [ui.canvas.width, ui.canvas.height] }; },
   /** rAF deltas (ms), draw times (ms), the bird's drawn x and y (world units; null when not playing), the
    *  frame's time (ms) and the correction still blended into its y. */

@@ -22,6 +22,8 @@ const RESUME_COUNTDOWN = 3;
 const RESUME_STEP_MS = 450;
 // Races of a predicting page with the server, harmless and expected: no banner (docs/protocol.md).
 const QUIET = new Set(["flap_ignored", "flap_in_future", "flap_out_of_order", "wrong_game"]);
+// How a key press maps to a tick (see press): 0 = at once (the default), 1 = exactly as drawn (?stamp=seen).
+export const STAMP_LEAD = new URLSearchParams(location.search).get("stamp") === "seen" ? 1 : 0;
 
 // --- the server's messages ----------------------------------------------------------------------------------
 
@@ -224,8 +226,14 @@ export function press() {
     case "playing": {
       const g = app.game;
       if (!g || g.over || g.pred.crashAt !== null) return;
-      // the tick the player saw (never further ahead of the newest server state than the server accepts)
-      const n = Math.max(0, Math.min(Math.floor(clockTick(now)), g.state.t + app.ahead));
+      // The bird is drawn between states c + 1 and c + 2 (c: the page's clock). Stamping c (the default) makes
+      // it rise in the very next frame, but the flap is recorded a tick before the drawn position, and the
+      // frames drawn since that tick began were heading for the old path (off the stored one by at most a
+      // tick's worth of the change). Stamping c + 1 (?stamp=seen) records the flap at the state drawn and the
+      // drawn path is exactly the stored one, but the height follows only from the next tick (the wings and the
+      // tilt at once): y moves with the old v during the flap's tick. Never further ahead of the newest server
+      // state than the server accepts.
+      const n = Math.max(0, Math.min(Math.floor(clockTick(now)) + STAMP_LEAD, g.state.t + app.ahead));
       const stamp = g.pred.flap(n); // drawn from the next frame on; null: this tick flapped already
       if (stamp === null) return;
       app.lastFlapAt = now;

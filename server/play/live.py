@@ -121,10 +121,10 @@ class LiveGame:
 
     def end_at(self, stamp: int) -> bool:
         """A stamped ``end`` (the tick the player saw when ending): whether the game goes on to that tick first
-        (at most ``AHEAD`` ticks; a stamp at or before the clock ends it now)."""
+        (at most ``END_AHEAD`` ticks; a stamp at or before the clock ends it now)."""
         if stamp <= self.now:
             return False
-        self.stop_at = min(self.stop_at, stamp, self.now + AHEAD)
+        self.stop_at = min(self.stop_at, stamp, self.now + protocol.END_AHEAD)
         self.stop_reason = protocol.OverReason.ENDED
         return True
 
