@@ -6,6 +6,7 @@ import json
 import time
 from itertools import pairwise
 from pathlib import Path
+from typing import Any
 
 import pytest
 from playwright.sync_api import Browser, Dialog, Page, ViewportSize, expect
@@ -330,7 +331,7 @@ def test_prediction_draws_the_flap_in_the_next_frame_over_a_slow_network(page: P
     SHOTS.mkdir(parents=True, exist_ok=True)
     with DelayProxy(live_server.port, Delay(100.0)) as proxy:
         _start(page, proxy.url, "Far")
-        results = []
+        results: list[dict[str, Any]] = []
         deadline = time.monotonic() + 60
         while len(results) < 3 and time.monotonic() < deadline:
             r = page.evaluate(PRESS_WHILE_FALLING)
