@@ -29,17 +29,19 @@ from tests.support.live import LiveServer
 
 MASH_AT_CRASH = """() => new Promise(resolve => {
   const giveUp = performance.now() + 15000;
+  let playing = false;  // the key goes in the frame in which "over" shows, not later
   const check = () => {
     if (performance.now() > giveUp) {
       resolve("no crash within 15 s: " + window.demoshape.phase);
       return;
     }
-    if (window.demoshape.phase === "over") {
+    if (window.demoshape.phase === "over" && playing) {
       window.dispatchEvent(new KeyboardEvent("keydown", {code: "Space", key: " "}));
       resolve(window.demoshape.phase);
-    } else {
-      requestAnimationFrame(check);
+      return;
     }
+    if (window.demoshape.phase !== "over") playing = true;
+    requestAnimationFrame(check);
   };
   check();
 })"""
@@ -104,14 +106,19 @@ def test_play_record_replay_and_restart(page: Page, live_server: LiveServer, scr
     page.screenshot(path=screenshots / "4-overlay-on.png")
     page.locator("#overlay-toggle").uncheck()
     assert hook(page, "overlay") is False
+    if hook(page, "phase") == "over":  # it crashed during the screenshot (a slow machine): one more game
+        page.wait_for_timeout(700)
+        page.keyboard.press("Space")
+        wait_phase(page, "playing")
+    mashed = hook(page, "gameId")
     # keys mashed right at the crash do not restart: Space pressed in the very frame the page shows "over",
     # watched from before the crash (in the page, so that a slow machine cannot stretch the gap past the
     # restart lock); nobody flaps any more, so the bird falls
     assert page.evaluate(MASH_AT_CRASH) == "over"
-    assert hook(page, "lastOver")["game_id"] == second
+    assert hook(page, "lastOver")["game_id"] == mashed
     page.wait_for_timeout(300)
     page.screenshot(path=screenshots / "5-game-over.png")
-    check_replays(live_server, second)
+    check_replays(live_server, mashed)
 
     items = live_server.get("/api/demonstrations", player=player, limit=500)
     page.wait_for_function(f"window.demoshape.counts.recorded === {items['total']}")
