@@ -57,6 +57,9 @@ class Settings(BaseSettings):
     job_threads: int | None = Field(None, ge=1)
     """Threads of the learning kernel in a worker (default: all cores); the worker runs at lower priority
     than the game ticker either way."""
+    instance: str | None = Field(None, min_length=1, max_length=64, pattern=r"^[A-Za-z0-9._:-]+$")
+    """This process's name in ``/api/health`` when several serve one database behind a proxy (default: the
+    host name and port of ``serve``, e.g. ``box:8001``)."""
 
     def allowed_origin_list(self) -> list[str] | None:
         """The configured socket origins (normalised, without a trailing slash), or None for same-host."""

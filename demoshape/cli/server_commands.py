@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import socket
 from typing import Any
 
 
@@ -13,6 +14,13 @@ def add_commands(sub: argparse._SubParsersAction[Any]) -> None:
     p.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
     p.add_argument("--port", type=int, default=8000, help="port (default 8000)")
     add_database_options(p, for_serve=True)
+    p.add_argument(
+        "--instance",
+        default=None,
+        metavar="NAME",
+        help="this process's name in /api/health, when several run behind a proxy (default DEMOSHAPE_INSTANCE "
+        "or host:port)",
+    )
     p.add_argument(
         "--log-level",
         default=os.environ.get("DEMOSHAPE_LOG_LEVEL", "warning"),
@@ -45,6 +53,8 @@ def settings_from(args: argparse.Namespace) -> Any:
     overrides = {}
     if getattr(args, "database", None):
         overrides["database_url"] = args.database
+    if getattr(args, "instance", None):
+        overrides["instance"] = args.instance
     if getattr(args, "data_dir", None):
         overrides["data_dir"] = args.data_dir
     return Settings(**overrides)
@@ -56,6 +66,8 @@ def _serve(args: argparse.Namespace) -> int:
     from demoshape.server.app import create_app
 
     settings = settings_from(args)
+    if not settings.instance:
+        settings.instance = f"{socket.gethostname()}:{args.port}"
     app = create_app(settings)
     uvicorn.run(
         app,

@@ -31,11 +31,21 @@ def start_server(
     log = open(data_dir / "server.log", "ab")  # noqa: SIM115 - closed with the process
     proc = subprocess.Popen(cmd, env=full_env, stdout=log, stderr=subprocess.STDOUT)
     log.close()
-    wait_healthy(f"http://127.0.0.1:{port}", proc)
+    try:
+        wait_healthy(f"http://127.0.0.1:{port}", proc)
+    except BaseException:  # never leave a server that did not come up running (it would load the machine)
+        proc.kill()
+        proc.wait()
+        raise
     return proc
 
 
-def wait_healthy(url: str, proc: subprocess.Popen[bytes] | None = None, timeout: float = 30.0) -> None:
+STARTUP_TIMEOUT_S = 120.0
+"""How long a server may take to answer its first health check: seconds on an idle machine, but its imports
+(numpy, numba, scipy, SQLAlchemy) and migrations took 46 s at a load average of 14 (two cores)."""
+
+
+def wait_healthy(url: str, proc: subprocess.Popen[bytes] | None = None, timeout: float = STARTUP_TIMEOUT_S) -> None:
     end = time.monotonic() + timeout
     while time.monotonic() < end:
         if proc is not None and proc.poll() is not None:

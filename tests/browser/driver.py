@@ -53,26 +53,48 @@ def aim(state: dict[str, Any], tubes: list[list[float]]) -> float:
     return m + max(-14.0, min(3.0, after - m))
 
 
+FLY = """({tubes, until, tick, timeoutMs}) => new Promise(resolve => {
+  const d = window.demoshape;
+  const giveUp = performance.now() + timeoutMs;
+  const aim = (st, known) => {
+    const next = known.find(t => t[0] === st.k + 1);
+    return st.m + Math.max(-14, Math.min(3, (next ? next[2] : st.m) - st.m));
+  };
+  let seen = -1;
+  const step = () => {
+    const phase = d.phase;
+    const st = d.state;
+    if (phase === "over") return resolve([true, st]);
+    if (st !== null && phase === "playing") {
+      if ((until === "tube" && st.k >= tubes) || (until === "tick" && st.t >= tick)) return resolve([true, st]);
+      if (st.t !== seen) {
+        seen = st.t;
+        if (st.k < tubes && st.y < aim(st, d.tubes) && st.v < 0) {
+          window.dispatchEvent(new KeyboardEvent("keydown", {code: "Space", key: " "}));
+        }
+      }
+    }
+    if (performance.now() > giveUp) return resolve([false, st]);
+    setTimeout(step, 4);
+  };
+  step();
+})"""
+
+
 def fly(page: Page, tubes: int, timeout: float = 40.0, until: str = "over", tick: int = 0) -> dict[str, Any]:
     """Presses Space like a simple player: flap when below the aim and falling, until ``tubes`` tubes are
     passed; then stop flapping, so that the bird falls and the game ends. Returns the last state.
 
     ``until="tube"`` returns as soon as ``tubes`` tubes are passed (or the game ended before) instead;
     ``until="tick"`` once the game has run ``tick`` ticks.
+
+    The player runs in the page (Space as a keydown on the window, at most once per state): a controller in
+    the test, a round trip per look, flapped late on a loaded machine and crashed where a person would not.
     """
-    deadline = time.monotonic() + timeout
-    st: dict[str, Any] | None = None
-    while time.monotonic() < deadline:
-        phase, st, known = page.evaluate(f"[{HOOK}.phase, {HOOK}.state, {HOOK}.tubes]")
-        if phase == "over":
-            return st
-        if st is not None and phase == "playing":
-            if (until == "tube" and st["k"] >= tubes) or (until == "tick" and st["t"] >= tick):
-                return st
-            if st["k"] < tubes and st["y"] < aim(st, known) and st["v"] < 0:
-                page.keyboard.press("Space")
-        time.sleep(0.004)
-    raise AssertionError(f"the game did not reach {until!r} in {timeout} s; last state {st}")
+    done, st = page.evaluate(FLY, {"tubes": tubes, "until": until, "tick": tick, "timeoutMs": timeout * 1000})
+    if not done:
+        raise AssertionError(f"the game did not reach {until!r} in {timeout} s; last state {st}")
+    return dict(st) if st is not None else {}
 
 
 def stored_episodes(server: LiveServer, game_id: str, expected: int, timeout: float = 10.0) -> list[dict]:
@@ -172,6 +194,7 @@ def frame_report(frames: dict[str, Any]) -> dict[str, Any]:
         },
         "bird_step_error_units": {
             "samples": len(errors),
+            "p50": round(_pct(errors, 0.5), 3) if errors else None,
             "p95": round(_pct(errors, 0.95), 3) if errors else None,
             "max": round(max(errors), 3) if errors else None,
         },

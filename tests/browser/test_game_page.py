@@ -25,22 +25,31 @@ from tests.browser.driver import (
 )
 from tests.support.live import LiveServer
 
-MASH_AT_CRASH = """() => new Promise(resolve => {
-  const giveUp = performance.now() + 15000;
-  const check = () => {
-    if (performance.now() > giveUp) {
-      resolve("no crash within 15 s: " + window.demoshape.phase);
+ARM_MASH_AT_CRASH = """() => {
+  window.demoshapeMash = new Promise(resolve => {
+    if (window.demoshape.phase !== "playing") {
+      resolve("armed while " + window.demoshape.phase + ", not while playing");
       return;
     }
-    if (window.demoshape.phase === "over") {
-      window.dispatchEvent(new KeyboardEvent("keydown", {code: "Space", key: " "}));
-      resolve(window.demoshape.phase);
-    } else {
-      requestAnimationFrame(check);
-    }
-  };
-  check();
-})"""
+    const giveUp = performance.now() + 60000;
+    const check = () => {
+      if (performance.now() > giveUp) {
+        resolve("no crash within 60 s: " + window.demoshape.phase);
+        return;
+      }
+      if (window.demoshape.phase === "over") {
+        window.dispatchEvent(new KeyboardEvent("keydown", {code: "Space", key: " "}));
+        resolve(window.demoshape.phase);
+      } else {
+        requestAnimationFrame(check);
+      }
+    };
+    check();
+  });
+}"""
+"""Presses Space in the very frame the page shows "over": armed in the page while the game is still playing, so
+that no round trip of the test (which can take longer than the restart lock on a loaded machine) comes between
+the crash and the key."""
 
 
 def _unique(name: str) -> str:
@@ -82,10 +91,12 @@ def test_play_record_replay_and_restart(page: Page, live_server: LiveServer, scr
     ARTIFACTS.mkdir(exist_ok=True)
     (ARTIFACTS / "frame_times.json").write_text(json.dumps(report, indent=2))
     print("\nframe times while playing:", json.dumps(report))
-    assert report["frames"] > 100
-    assert report["raf_ms"]["mean"] < 25, report  # the display's rate (60 Hz here), not the 30 Hz ticks
+    assert report["frames"] > 50  # about a second: a loaded machine can crash the simple player early
+    # medians: a page that drew only the 30 Hz states would show rAF ~33 ms and steps off by ~0.5 units in most
+    # frames; a machine under load stalls a few frames (and the server's ticks), which shows only in the tail
+    assert report["raf_ms"]["p50"] < 25, report  # the display's rate (60 Hz here), not the 30 Hz ticks
     assert report["draw_ms"]["p95"] < 8, report
-    assert report["bird_step_error_units"]["p95"] < 0.25, report
+    assert report["bird_step_error_units"]["p50"] < 0.1, report
 
     # game 2: one key restarts; the overlay switches on with B and off with the checkbox
     page.wait_for_timeout(700)
@@ -93,6 +104,9 @@ def test_play_record_replay_and_restart(page: Page, live_server: LiveServer, scr
     wait_phase(page, "playing")
     second = hook(page, "gameId")
     assert second != first
+    # keys mashed right at this game's crash must not restart: armed now, at its start, while the bird certainly
+    # flies (a test call made after the crash can come later than the restart lock on a loaded machine)
+    page.evaluate(ARM_MASH_AT_CRASH)
     fly(page, tubes=1, until="tube")
     page.screenshot(path=screenshots / "3-playing.png")
     page.keyboard.press("b")
@@ -103,9 +117,7 @@ def test_play_record_replay_and_restart(page: Page, live_server: LiveServer, scr
     page.locator("#overlay-toggle").uncheck()
     assert hook(page, "overlay") is False
     fly(page, tubes=2)
-    # keys mashed right at the crash do not restart: Space pressed in the very frame the page shows "over"
-    # (in the page, so that a slow machine cannot stretch the gap past the restart lock)
-    assert page.evaluate(MASH_AT_CRASH) == "over"
+    assert page.evaluate("window.demoshapeMash") == "over"
     assert hook(page, "lastOver")["game_id"] == second
     page.wait_for_timeout(300)
     page.screenshot(path=screenshots / "5-game-over.png")
@@ -165,6 +177,19 @@ def test_reconnects_after_the_server_drops_the_socket(page: Page, live_server: L
     verify_all(live_server)
 
 
+def _settled_tick(page: Page, quiet_ms: int = 500, timeout: float = 10.0) -> int:
+    """The game's tick once no state has come for ``quiet_ms``; fails if states keep coming (still ticking)."""
+    deadline = time.monotonic() + timeout
+    t = hook(page, "state")["t"]
+    while time.monotonic() < deadline:
+        page.wait_for_timeout(quiet_ms)
+        now = hook(page, "state")["t"]
+        if now == t:
+            return int(t)
+        t = now
+    raise AssertionError(f"the game kept ticking for {timeout} s after the page paused it")
+
+
 def test_hidden_tab_pauses_and_a_long_absence_ends_the_game(
     page: Page, live_server: LiveServer, screenshots: Path
 ) -> None:
@@ -177,9 +202,8 @@ def test_hidden_tab_pauses_and_a_long_absence_ends_the_game(
 
     hide(page)
     wait_phase(page, "paused")
-    page.wait_for_timeout(300)
-    t = hook(page, "state")["t"]
-    page.wait_for_timeout(700)
+    t = _settled_tick(page)  # states the server sent before it read `pause` may still be on their way
+    page.wait_for_timeout(1000)
     assert hook(page, "state")["t"] == t, "the server kept ticking a hidden game"
     show(page)
     expect(page.locator("#screen-paused")).to_be_visible()
@@ -192,7 +216,7 @@ def test_hidden_tab_pauses_and_a_long_absence_ends_the_game(
     fly(page, tubes=9, until="tick", tick=t + 5)
 
     hide(page)  # and stay away longer than the server's pause timeout
-    wait_phase(page, "over", timeout=PAUSE_TIMEOUT + 5)
+    wait_phase(page, "over", timeout=PAUSE_TIMEOUT + 30)  # the server's 1 s housekeeping, on a busy machine
     assert hook(page, "lastOver")["reason"] == "pause_timeout"
     expect(page.locator("#over-reason")).to_contain_text("hidden too long")
     show(page)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+import socket
 from typing import Any, Literal
 
 from fastapi import APIRouter
@@ -35,6 +37,9 @@ class HealthOut(BaseModel):
     writes_pending: int
     writes_failed: int
     tick_ms: TickMs
+    instance: str = Field(description="which process answered: DEMOSHAPE_INSTANCE / serve --instance")
+    pid: int = Field(description="that process's id")
+    host: str = Field(description="the machine (or container) it runs on")
 
 
 class SourceCounts(BaseModel):
@@ -71,7 +76,14 @@ def health(db: DbDep, hub: HubDep, settings: SettingsDep) -> dict[str, Any]:
         "writes_pending": hub.writer.pending(),
         "writes_failed": hub.writer.stats.failures,
         "tick_ms": hub.tick_ms(),
+        **_process(settings),
     }
+
+
+def _process(settings: SettingsDep) -> dict[str, Any]:
+    """Which process answered: behind a proxy, several serve the same database."""
+    host = socket.gethostname()
+    return {"instance": settings.instance or host, "pid": os.getpid(), "host": host}
 
 
 @router.get("/stats", response_model=StatsOut)
