@@ -24,8 +24,10 @@ CHROMIUM_ARGS = [
 ]
 ARTIFACTS = Path(__file__).resolve().parents[2] / "artifacts"
 SCREENSHOTS = ARTIFACTS / "screenshots"
-PAUSE_TIMEOUT = 3.0
-"""The server ends a game paused longer than this (seconds); short so that the hidden-tab test is quick."""
+PAUSE_TIMEOUT = 10.0
+"""The server ends a game paused longer than this (seconds); short so that the hidden-tab test is quick, but
+longer than that test's first pause (hide, check that no tick comes, show, screenshot, Space), which took more
+than 3 s on a machine at load average 15-20."""
 
 
 @pytest.fixture(scope="session")
