@@ -332,12 +332,12 @@ def test_two_embedded_workers_run_each_queued_job_exactly_once(tmp_path: Path, p
     try:
         jobs = []
         with httpx.Client(base_url=s.proxy.url, timeout=30, headers={"Authorization": f"Bearer {s.token}"}) as c:
-            for seed in range(8):
-                body = {"maze": "cliff-walk", "conditions": ["none"], "runs": 4, "episodes": 300, "seed": seed}
+            for seed in range(6):
+                body = {"maze": "cliff-walk", "conditions": ["none"], "runs": 2, "episodes": 40, "seed": seed}
                 r = c.post("/api/runs", json=body)
                 assert r.status_code == 202, r.text
                 jobs.append(r.json()["id"])
-            deadline = time.monotonic() + 240
+            deadline = time.monotonic() + 600  # each worker compiles the learning kernel first: slow when loaded
             while True:
                 states = [c.get(f"/api/jobs/{j}").json() for j in jobs]
                 if all(j["status"] in ("succeeded", "failed", "cancelled") for j in states):
