@@ -1,7 +1,10 @@
 """Two real ``demoshape serve`` processes on one real PostgreSQL behind a real HAProxy (``demoshape.tools.proxy``):
 games through the proxy land on both and are all stored, a token made on one opens sockets on the other, a
 process killed mid-play loses nothing acknowledged (its players reconnect through the proxy to the other), and
-two embedded job workers run each queued job exactly once."""
+two embedded job workers run each queued job exactly once.
+
+A little over 350 lines: the protocol client that plays, pauses, is cut and reconnects lives here with the tests
+that need it (the shared clients in demoshape.tools are being rewritten for protocol v2)."""
 
 from __future__ import annotations
 
