@@ -34,7 +34,9 @@ def games(dash_server: LiveServer) -> list[str]:
     )  # fmt: skip
     assert done.returncode == 0, done.stderr
     with httpx.Client(base_url=dash_server.url, timeout=10) as c:
-        items = c.get("/api/demonstrations", params={"player": PLAYER, "limit": 500}).json()["items"]
+        items = c.get(
+            "/api/demonstrations", params={"player": PLAYER, "limit": 500}, headers=dash_server.researcher()
+        ).json()["items"]
     ticks: dict[str, int] = {}
     for i in items:
         ticks[i["game_id"]] = max(ticks.get(i["game_id"], 0), i["start_tick"] + i["length"] - 1)

@@ -307,7 +307,7 @@ def test_hostile_flap_stamps_never_crash_rewrite_or_stall_a_game(
     replies, game_id = loop.run(_hostile_game(url, actions, pauses + [0.0] * len(actions)))
     _check(replies, None, closed_ok=False)
     with httpx.Client(base_url=live.url, timeout=10) as c:
-        g = c.get(f"/api/games/{game_id}").json()
+        g = c.get(f"/api/games/{game_id}", headers=live.researcher()).json()
         assert g["status"] in ("ended", "over")
         flaps = g["flap_ticks"]
         assert flaps == sorted(set(flaps)) and all(0 <= f < g["n_ticks"] for f in flaps)
@@ -315,7 +315,7 @@ def test_hostile_flap_stamps_never_crash_rewrite_or_stall_a_game(
         stored = [m for m in replies if m["type"] == "stored" and m["game_id"] == game_id]
         assert len(rebuilt.episodes) == g["episodes"] >= len(stored)
         for e in rebuilt.episodes:
-            d = c.get(f"/api/demonstrations/{game_id}:{e.index}").json()
+            d = c.get(f"/api/demonstrations/{game_id}:{e.index}", headers=live.researcher()).json()
             assert d["trajectory"] == e.arrays()
     _after(arena)
 

@@ -47,11 +47,11 @@ async def _end(ws: ClientConnection) -> tuple[dict[str, Any], list[dict[str, Any
 def _stored_replays(server: LiveServer, game: dict[str, Any]) -> dict[str, Any]:
     """The stored game, after checking that every stored episode is its replay's, bit for bit."""
     with server.client() as c:
-        g = c.get(f"/api/games/{game['game_id']}").json()
+        g = c.get(f"/api/games/{game['game_id']}", headers=server.researcher()).json()
         rebuilt = replay(g["seed"], Physics.from_dict(g["physics"]), g["flap_ticks"], n_ticks=g["n_ticks"])
         assert g["episodes"] == len(rebuilt.episodes)
         for e in rebuilt.episodes:
-            d = c.get(f"/api/demonstrations/{game['game_id']}:{e.index}").json()
+            d = c.get(f"/api/demonstrations/{game['game_id']}:{e.index}", headers=server.researcher()).json()
             assert d["trajectory"] == e.arrays()
     return g
 
@@ -170,7 +170,9 @@ def test_hostile_stamps_get_their_errors_and_the_game_goes_on(server: LiveServer
         await recv_type(ws, "stored")
         await ws.close()
         with server.client() as c:
-            assert c.get(f"/api/games/{game['game_id']}").json()["flap_ticks"] == [st["t"] - 1]
+            assert c.get(f"/api/games/{game['game_id']}", headers=server.researcher()).json()["flap_ticks"] == [
+                st["t"] - 1
+            ]
         _stored_replays(server, game)
         return codes
 
@@ -190,7 +192,7 @@ def test_client_stats_go_into_the_stored_metadata(server: LiveServer) -> None:
 
     game_id = asyncio.run(main())
     with server.client() as c:
-        meta = c.get(f"/api/games/{game_id}").json()["meta"]
+        meta = c.get(f"/api/games/{game_id}", headers=server.researcher()).json()["meta"]
     assert meta["client"] == {"mispredictions": 2, "corrections": 3, "flaps": 7}
 
 

@@ -37,6 +37,9 @@ class HealthOut:
             writes_pending (int):
             writes_failed (int):
             tick_ms (TickMs): The ticker's own work per tick (ms) over the last 10,000 ticks; null before the first tick.
+            instance (str): which process answered: DEMOSHAPE_INSTANCE / serve --instance
+            pid (int): that process's id
+            host (str): the machine (or container) it runs on
      """
 
     status: Literal['ok']
@@ -50,6 +53,9 @@ class HealthOut:
     writes_pending: int
     writes_failed: int
     tick_ms: TickMs
+    instance: str
+    pid: int
+    host: str
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
 
@@ -80,6 +86,12 @@ class HealthOut:
 
         tick_ms = self.tick_ms.to_dict()
 
+        instance = self.instance
+
+        pid = self.pid
+
+        host = self.host
+
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
@@ -95,6 +107,9 @@ class HealthOut:
             "writes_pending": writes_pending,
             "writes_failed": writes_failed,
             "tick_ms": tick_ms,
+            "instance": instance,
+            "pid": pid,
+            "host": host,
         })
 
         return field_dict
@@ -132,6 +147,12 @@ class HealthOut:
 
 
 
+        instance = d.pop("instance")
+
+        pid = d.pop("pid")
+
+        host = d.pop("host")
+
         health_out = cls(
             status=status,
             database=database,
@@ -144,6 +165,9 @@ class HealthOut:
             writes_pending=writes_pending,
             writes_failed=writes_failed,
             tick_ms=tick_ms,
+            instance=instance,
+            pid=pid,
+            host=host,
         )
 
 
