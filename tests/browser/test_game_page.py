@@ -300,7 +300,7 @@ def test_phone_tap_flaps_and_the_canvas_is_crisp(
 
 # --- prediction (protocol v2) ------------------------------------------------------------------------------
 
-SHOTS = Path("/work/wt/shots/i10-auth")
+SHOTS = Path(__file__).resolve().parents[2] / "artifacts" / "screenshots" / "issue10-prediction"  # for the notes
 
 PRESS_WHILE_FALLING = """() => new Promise(resolve => {
   const h = window.demoshape;

@@ -1,7 +1,7 @@
 """A study participant's journey in real Chromium against a real server: a Prolific-style link, consent, play
 driven by key presses, a reload in mid-game, completion; then a repeat visit blocked, bad links, screen-out.
 
-Screenshots of each page go to ``/work/wt/shots/i12-studies/`` (and the artifacts folder) for the closing note.
+Screenshots of each page go to ``artifacts/screenshots/issue12-studies/`` for the closing note.
 """
 
 from __future__ import annotations
@@ -17,14 +17,13 @@ from playwright.sync_api import TimeoutError as PlaywrightTimeout
 from tests.browser.driver import fly, hook, wait_phase
 from tests.support.live import LiveServer
 
-SHOTS = Path("/work/wt/shots/i12-studies")
+SHOTS = Path(__file__).resolve().parents[2] / "artifacts" / "screenshots" / "issue12-studies"  # for the notes
 
 
 def shot(page: Page, screenshots: Path, name: str) -> None:
     page.screenshot(path=screenshots / name)
-    if SHOTS.parent.is_dir():
-        SHOTS.mkdir(exist_ok=True)
-        shutil.copy(screenshots / name, SHOTS / name)
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    shutil.copy(screenshots / name, SHOTS / name)
 
 
 def make_study(server: LiveServer, **changes: Any) -> str:

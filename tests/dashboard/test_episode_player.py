@@ -20,7 +20,7 @@ from demoshape.storage.db import make_engine, make_sessionmaker
 from demoshape.storage.models import EpisodeRecord
 from tests.support.live import LiveServer
 
-SHOTS = Path("/work/wt/shots/i10-player")
+SHOTS = Path(__file__).resolve().parents[2] / "artifacts" / "screenshots" / "issue10-player"  # for the notes
 PLAYER = "replay-bot"
 
 

@@ -20,7 +20,7 @@ from demoshape.tools.play_client import open_game, recv
 from tests.dashboard.test_dashboard_page import _errors
 from tests.support.live import LiveServer
 
-SHOTS = Path("/work/wt/shots/i12-studies")
+SHOTS = Path(__file__).resolve().parents[2] / "artifacts" / "screenshots" / "issue12-studies"  # for the notes
 
 
 async def _play(url: str, tubes: int, seed: int) -> None:
@@ -97,9 +97,8 @@ def test_study_dashboard_shows_participants_curves_and_exports(
     expect(page.locator("#study-participants")).to_contain_text(hashed)
     assert pids[0] not in (page.text_content("#study-participants") or "")
     page.screenshot(path=screenshots / "study-6-dashboard.png", full_page=True)
-    if SHOTS.parent.is_dir():
-        SHOTS.mkdir(exist_ok=True)
-        shutil.copy(screenshots / "study-6-dashboard.png", SHOTS / "study-6-dashboard.png")
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    shutil.copy(screenshots / "study-6-dashboard.png", SHOTS / "study-6-dashboard.png")
 
     with page.expect_download() as dl:
         page.click("#study-export-jsonl")
