@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import json
 import os
+import secrets
 import tempfile
 import time
 import uuid
@@ -59,9 +60,11 @@ def default_delays(delays: Sequence[float], jitter: float, jitter_at: Sequence[f
     return tuple(Delay(d) for d in delays) + tuple(Delay(d, jitter) for d in jitter_at if jitter > 0)
 
 
-def _stored(base: str, game_id: str, deadline: float) -> dict[str, Any] | None:
-    """The game as stored once the server has finished it (the writer batches: poll briefly)."""
-    with httpx.Client(base_url=base, timeout=10) as client:
+def _stored(base: str, game_id: str, deadline: float, token: str | None) -> dict[str, Any] | None:
+    """The game as stored once the server has finished it (the writer batches: poll briefly); people's data needs
+    the researcher token."""
+    headers = {"Authorization": f"Bearer {token}"} if token else {}
+    with httpx.Client(base_url=base, timeout=10, headers=headers) as client:
         while True:
             r = client.get(f"/api/games/{game_id}")
             if r.status_code == 200 and r.json()["status"] != "playing":
@@ -76,7 +79,9 @@ def _stored(base: str, game_id: str, deadline: float) -> dict[str, Any] | None:
             time.sleep(0.2)
 
 
-def run_condition(browser: Any, server_url: str, server_port: int, delay: Delay, plan: Plan, seed: int) -> Condition:
+def run_condition(
+    browser: Any, server_url: str, server_port: int, delay: Delay, plan: Plan, seed: int, token: str | None = None
+) -> Condition:
     from playwright.sync_api import Error as PlaywrightError
     from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
@@ -122,7 +127,7 @@ def run_condition(browser: Any, server_url: str, server_port: int, delay: Delay,
     c.mispredictions = sum(counted) if counted else None
     add_presses(c, probe["presses"], games)
     for gid in probe["games"]:
-        got = _stored(server_url, gid, deadline)
+        got = _stored(server_url, gid, deadline, token)
         if got is None:
             c.errors.append(f"game {gid} not stored in time")
             continue
@@ -138,9 +143,15 @@ def run_latency_bench(plan: Plan, server: str | None = None, as_json: bool = Fal
     started = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="demoshape-latency-") as tmp:
         proc = None
+        token = os.environ.get("DEMOSHAPE_RESEARCHER_TOKEN")  # a running server's (--server): reads its games
         if server is None:
             port = free_port()
-            env = {"DEMOSHAPE_SESSIONS_PER_MINUTE": "1000", "DEMOSHAPE_EMBEDDED_WORKER": "false"}
+            token = secrets.token_urlsafe(32)
+            env = {
+                "DEMOSHAPE_SESSIONS_PER_MINUTE": "1000",
+                "DEMOSHAPE_EMBEDDED_WORKER": "false",
+                "DEMOSHAPE_RESEARCHER_TOKEN": token,
+            }
             proc = start_server(Path(tmp), port, env=env)
             server = f"http://127.0.0.1:{port}"
         port = int(server.rsplit(":", 1)[1].split("/")[0])
@@ -150,7 +161,7 @@ def run_latency_bench(plan: Plan, server: str | None = None, as_json: bool = Fal
                 browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
                 try:
                     for i, delay in enumerate(plan.delays):
-                        c = run_condition(browser, server, port, delay, plan, seed=i + 1)
+                        c = run_condition(browser, server, port, delay, plan, seed=i + 1, token=token)
                         conditions.append(c)
                         if not as_json:
                             print(f"  {c.label}: done ({len(c.latencies_ms)} samples, {c.games} games)", flush=True)

@@ -69,7 +69,7 @@ def test_study_dashboard_shows_participants_curves_and_exports(
     pids = [uuid.uuid4().hex[:24] for _ in range(3)]
     joined = [_join(dash_server, slug, pid) for pid in pids]
     for i, (p, games) in enumerate(zip(joined[:2], ((4, 3), (0, 2, 0, 5)), strict=True)):
-        url = f"{dash_server.ws_url}?session={p['session']['session_id']}&token={p['session']['token']}"
+        url = f"{dash_server.ws_url}?v=2&session={p['session']['session_id']}&token={p['session']['token']}"
         for g, tubes in enumerate(games):  # in a thread: Playwright's sync API keeps a loop running in this one
             with ThreadPoolExecutor(1) as pool:
                 pool.submit(asyncio.run, _play(url, tubes, 10 * i + g)).result(60)

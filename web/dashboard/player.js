@@ -261,16 +261,21 @@ function filter() {
   return { success: outcome.value, player: player.value, source: source.value };
 }
 
-async function loadPage(offset) {
+async function fetchPage(offset) {
   const f = filter();
   const doc = await api(`/api/demonstrations${qs({ ...f, limit: 50, offset })}`);
-  list = { filter: JSON.stringify(f), total: doc.total, offset, items: doc.items };
+  return { filter: JSON.stringify(f), total: doc.total, offset, items: doc.items };
 }
 
+let browsing = 0;  // the newest browse: an older one whose answer comes later (two filters changed in a row) is dropped
+
 async function browse(d) {
+  const mine = ++browsing;
   try {
     if (!list || list.filter !== JSON.stringify(filter())) {
-      await loadPage(0);
+      const fresh = await fetchPage(0);
+      if (mine !== browsing) return;
+      list = fresh;
       listIndex = d < 0 ? 0 : -1;
     }
     let i = (list.offset + listIndex) + (d === 0 ? 1 : d);
@@ -279,7 +284,11 @@ async function browse(d) {
       return;
     }
     i = Math.max(0, Math.min(list.total - 1, i));
-    if (i < list.offset || i >= list.offset + list.items.length) await loadPage(Math.floor(i / 50) * 50);
+    if (i < list.offset || i >= list.offset + list.items.length) {
+      const page = await fetchPage(Math.floor(i / 50) * 50);
+      if (mine !== browsing) return;
+      list = page;
+    }
     listIndex = i - list.offset;
     const item = list.items[listIndex];
     where.textContent = `${fmt(i + 1)} of ${fmt(list.total)} matching episodes`;
