@@ -14,6 +14,7 @@ from fastapi import APIRouter, Request, Response
 from sqlalchemy.exc import IntegrityError
 
 from demoshape.server.api.deps import DbDep, HubDep, SettingsDep
+from demoshape.server.api.routes.sessions import limit_new_sessions
 from demoshape.server.api.routes.studies import SlugPath, consent_out, iso, rule_out, study_or_404
 from demoshape.server.api.routes.study_models import (
     PANEL_ID,
@@ -122,15 +123,7 @@ def _panel_value(value: str | None, what: str) -> str | None:
 
 
 def _play_session(request: Request, db: DbDep, hub: HubDep, settings: Settings, p: Participant) -> PlaySessionOut:
-    address = request.client.host if request.client else "unknown"
-    wait = request.app.state.session_limiter.allow(address, settings.sessions_per_minute)
-    if wait is not None:
-        raise ApiError(
-            429,
-            "rate_limited",
-            f"at most {settings.sessions_per_minute} new sessions per minute from one address",
-            headers={"Retry-After": str(int(wait) + 1)},
-        )
+    address = limit_new_sessions(request, settings)
     token = secrets.token_urlsafe(32)
     session_id = uuid.uuid4().hex
     h = hash_token(token)

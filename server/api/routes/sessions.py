@@ -15,6 +15,7 @@ from demoshape.server.api.deps import DbDep, HubDep, SettingsDep
 from demoshape.server.api.types import Source
 from demoshape.server.errors import ApiError, responses
 from demoshape.server.play import SessionInfo, hash_token
+from demoshape.server.settings import Settings
 from demoshape.storage import data
 
 router = APIRouter(tags=["sessions"])
@@ -63,8 +64,9 @@ class _RateLimiter:
         return None
 
 
-@router.post("/sessions", status_code=201, response_model=SessionOut, responses=responses(400, 422, 429))
-def create_session(body: SessionIn, request: Request, db: DbDep, hub: HubDep, settings: SettingsDep) -> SessionOut:
+def limit_new_sessions(request: Request, settings: Settings) -> str:
+    """``DEMOSHAPE_SESSIONS_PER_MINUTE`` per client address, for every route that makes a play session: 429 with
+    ``Retry-After`` beyond it; the address otherwise."""
     address = request.client.host if request.client else "unknown"
     wait = request.app.state.session_limiter.allow(address, settings.sessions_per_minute)
     if wait is not None:
@@ -74,6 +76,12 @@ def create_session(body: SessionIn, request: Request, db: DbDep, hub: HubDep, se
             f"at most {settings.sessions_per_minute} new sessions per minute from one address",
             headers={"Retry-After": str(int(wait) + 1)},
         )
+    return address
+
+
+@router.post("/sessions", status_code=201, response_model=SessionOut, responses=responses(400, 422, 429))
+def create_session(body: SessionIn, request: Request, db: DbDep, hub: HubDep, settings: SettingsDep) -> SessionOut:
+    address = limit_new_sessions(request, settings)
     name = body.player.strip()
     if not name:
         raise ApiError(422, "invalid_request", "body.player: the name is blank")
