@@ -213,6 +213,33 @@ def game_frame(
     )
 
 
+def state_payload(
+    t: int,
+    x: float,
+    y: float,
+    v: float,
+    k: int,
+    m: float,
+    f: bool,
+    ep: tuple[int, bool] | None = None,
+    tube: tuple[int, float, float] | None = None,
+    over: bool = False,
+    a: int = -1,
+) -> bytes:
+    """The state after tick ``t``, as the UTF-8 bytes of its frame (what the ticker writes, once per game per
+    tick): ``a`` the stamp of the newest flap received (-1: none), ``ep`` when an episode became final on this
+    tick, ``tube`` for a tube come into view, ``over`` on the state in which the bird crashed (final once
+    ``over`` arrives). orjson writes each float as the shortest text that reads back as the same double."""
+    msg: dict[str, Any] = {"type": "state", "t": t, "x": x, "y": y, "v": v, "k": k, "m": m, "f": int(f), "a": a}
+    if ep is not None:
+        msg["ep"] = ep
+    if tube is not None:
+        msg["tube"] = tube
+    if over:
+        msg["over"] = "crashed"
+    return orjson.dumps(msg)
+
+
 def state_frame(
     t: int,
     x: float,
@@ -226,17 +253,8 @@ def state_frame(
     over: bool = False,
     a: int = -1,
 ) -> str:
-    """The state after tick ``t``: ``a`` the stamp of the newest flap received (-1: none), ``ep`` when an
-    episode became final on this tick, ``tube`` for a tube come into view, ``over`` on the state in which the
-    bird crashed (final once ``over`` arrives). Floats are written as ``repr`` (what orjson writes too)."""
-    extra = ""
-    if ep is not None:
-        extra = f',"ep":[{ep[0]},{"true" if ep[1] else "false"}]'
-    if tube is not None:
-        extra += f',"tube":[{tube[0]},{tube[1]},{tube[2]!r}]'
-    if over:
-        extra += ',"over":"crashed"'
-    return f'{{"type":"state","t":{t},"x":{x!r},"y":{y!r},"v":{v!r},"k":{k},"m":{m!r},"f":{int(f)},"a":{a}{extra}}}'
+    """:func:`state_payload` as text."""
+    return state_payload(t, x, y, v, k, m, f, ep, tube, over, a).decode()
 
 
 def stored_frame(game_id: str, episode_id: str, index: int, success: bool, complete: bool, length: int) -> str:

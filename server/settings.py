@@ -24,6 +24,9 @@ class Settings(BaseSettings):
     """Bearer token for researcher actions; unset: one is generated into ``<data_dir>/researcher_token``."""
     tick_rate: float = Field(30.0, gt=0, le=2000)
     """Ticks per second of every game (the physics counts ticks; this is only the pace)."""
+    tick_groups: int = Field(4, ge=1, le=64)
+    """The ticker takes the games in this many groups, spread over each tick period: a tick's frames leave in
+    this many bursts, and a flap waits for its own group's work only (``docs/operations.md``)."""
     max_message_bytes: int = Field(1024, ge=64)
     """Largest WebSocket frame a client may send; larger ones close the socket with 1009."""
     max_messages_per_second: float = Field(60.0, gt=0)

@@ -83,20 +83,21 @@ class Writer:
         self._queue: queue.SimpleQueue[_Item | None] = queue.SimpleQueue()
         self._thread = threading.Thread(target=self._run, name="demoshape-writer", daemon=True)
         self.stats = WriterStats()
-        self._pending = 0
-        self._lock = threading.Lock()
+        # Two counters, each written by one thread only (no lock: a lock taken on every submit made the ticker
+        # wait for the writer thread's GIL turn whenever the two met on it).
+        self._submitted = 0
+        self._written = 0
 
     def start(self) -> None:
         self._thread.start()
 
     def submit(self, record: Record, ack: Any = None) -> None:
         """Queues a write; ``ack`` is handed to ``on_stored`` once it is committed."""
-        with self._lock:
-            self._pending += 1
+        self._submitted += 1
         self._queue.put(_Item(record, ack))
 
     def pending(self) -> int:
-        return self._pending
+        return self._submitted - self._written
 
     def stop(self, timeout: float = 60.0) -> None:
         """Writes everything queued so far, then ends the thread."""
@@ -174,5 +175,4 @@ class Writer:
         self._done(len(items))
 
     def _done(self, n: int) -> None:
-        with self._lock:
-            self._pending -= n
+        self._written += n

@@ -46,7 +46,9 @@ LAYERS = {
     "server": _layer(
         "demoshape.server",
         "core storage presentation protocol jobs datasets",
-        "numpy fastapi starlette pydantic pydantic_settings sqlalchemy orjson plotly",
+        # uvicorn: the play socket's protocol subclasses uvicorn's (server/play/ws_protocol.py: direct frames)
+        # numba: the sender thread's batch of send(2) calls runs compiled, without the GIL (server/play/sender.py)
+        "numpy fastapi starlette pydantic pydantic_settings sqlalchemy orjson plotly uvicorn numba",
     ),
     "tools": _layer(
         "demoshape.tools",

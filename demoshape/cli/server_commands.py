@@ -65,6 +65,7 @@ def _serve(args: argparse.Namespace) -> int:
     import uvicorn
 
     from demoshape.server.app import create_app
+    from demoshape.server.play.ws_protocol import PlayWebSocketProtocol
 
     settings = settings_from(args)
     if not _database_answers(settings.resolved_database_url()):
@@ -88,7 +89,9 @@ def _serve(args: argparse.Namespace) -> int:
         host=args.host,
         port=args.port,
         log_level=args.log_level,
-        ws="websockets-sansio",
+        ws=PlayWebSocketProtocol,
+        # State frames are ~150 bytes: compressing each costs more CPU per game than the bytes are worth.
+        ws_per_message_deflate=False,
         # The app itself refuses frames over the limit, with the documented message_too_big error; the WebSocket
         # layer only cuts what is far bigger (with a bare 1009).
         ws_max_size=max(64 * 1024, 16 * settings.max_message_bytes),

@@ -186,19 +186,49 @@ class Game:
 
     This is the authoritative simulation used by the server, the demonstrator and :func:`replay` alike, so
     that a game played live and the same inputs replayed take exactly the same floating-point steps.
+
+    :meth:`advance` is :func:`step` and :func:`collides` inlined, with the current tube's constants kept at hand:
+    the server runs it for every live game 30 times a second. It does the same floating-point operations in the
+    same order (``tests/core/test_flappy.py`` checks it against the two functions).
     """
 
     def __init__(self, seed: int, physics: Physics | None = None) -> None:
         self.seed = seed
-        self.physics = physics or Physics()
-        self.course = Course(seed, self.physics)
-        self.state = start_state(self.physics)
+        self.physics = p = physics or Physics()
+        self.course = Course(seed, p)
+        self.t, self.x, self.y, self.v = 0, 0.0, p.start_y, 0.0
+        """The bird now (:attr:`state` as plain numbers)."""
         self.tube = 0
         self.over = False
         self.flap_ticks: list[int] = []
         self.episodes: list[Episode] = []
+        self._gravity = p.gravity
+        self._flap_velocity = p.flap_velocity
+        self._radius = p.bird_radius
+        self._height = p.height
+        self._half_window = p.window / 2 - p.bird_radius
+        self._tube_of_cache = -1
+        self._right = 0
+        self._left = 0.0
+        self._middle = 0.0
         self._current = self._new_episode()
-        self._record(self.state)
+        self._record_now()
+
+    @property
+    def state(self) -> BirdState:
+        """The bird after :attr:`t` ticks."""
+        return BirdState(t=self.t, x=self.x, y=self.y, v=self.v)
+
+    @state.setter
+    def state(self, s: BirdState) -> None:
+        self.t, self.x, self.y, self.v = s.t, s.x, s.y, s.v
+
+    @property
+    def tube_middle(self) -> float:
+        """The middle of the current tube's window."""
+        if self.tube != self._tube_of_cache:
+            self._cache_tube()
+        return self._middle
 
     @property
     def current(self) -> Episode:
@@ -212,26 +242,54 @@ class Game:
 
     def tick(self, flap: bool) -> TickResult:
         """Advance one tick, applying a flap if asked."""
+        finished = self.advance(flap)
+        return TickResult(state=self.state, finished=finished, game_over=self.over)
+
+    def advance(self, flap: bool) -> Episode | None:
+        """Advance one tick, applying a flap if asked; the episode this tick finished, if any (:meth:`tick`
+        without building its result)."""
         if self.over:
             raise RuntimeError("the game is over")
+        if self.tube != self._tube_of_cache:
+            self._cache_tube()
+        e = self._current
+        t, x, y, v = self.t, self.x, self.y, self.v
         if flap:
-            self.flap_ticks.append(self.state.t)
-            self._current.flap[-1] = 1
-        self.state = step(self.state, flap, self.physics)
-        finished: Episode | None = None
-        if collides(self.state, self.tube, self.course, self.physics):
-            self._record(self.state)
-            finished = self._finish(success=False)
+            self.flap_ticks.append(t)
+            e.flap[-1] = 1
+            nv = self._flap_velocity
+        else:
+            nv = v + self._gravity
+        self.t = t = t + 1
+        self.x = x = x + 1.0
+        self.y = y = y + v
+        self.v = nv
+        r = self._radius
+        right = self._right
+        if (
+            y - r <= 0.0
+            or y + r >= self._height
+            or (self._left <= x <= right and abs(y - self._middle) > self._half_window)
+        ):
+            self._record_now()
             self.over = True
-        elif self.state.x >= self.course.right_edge(self.tube):
-            self._record(self.state)
+            return self._finish(success=False)
+        if x >= right:
+            self._record_now()
             finished = self._finish(success=True)
             self.tube += 1
+            self._cache_tube()
             self._current = self._new_episode()
-            self._record(self.state)
-        else:
-            self._record(self.state)
-        return TickResult(state=self.state, finished=finished, game_over=self.over)
+            self._record_now()
+            return finished
+        e.t.append(t)
+        e.x.append(x)
+        e.y.append(y)
+        e.v.append(nv)
+        e.flap.append(0)
+        e.dx.append(right - x)
+        e.dy.append(y - self._middle)
+        return None
 
     def abandon(self) -> Episode | None:
         """End the game from outside; the episode in flight is kept as incomplete and unsuccessful."""
@@ -240,6 +298,15 @@ class Game:
         self.over = True
         self._current.complete = False
         return self._finish(success=False)
+
+    def _cache_tube(self) -> None:
+        """The current tube's constants, computed as :func:`collides` and :meth:`counting_state` compute them."""
+        k = self.tube
+        course = self.course
+        self._right = right = course.right_edge(k)
+        self._left = right - self.physics.tube_width - self._radius
+        self._middle = course.window_middle(k)
+        self._tube_of_cache = k
 
     def _new_episode(self) -> Episode:
         return Episode(
@@ -256,6 +323,9 @@ class Game:
         e.flap.append(0)
         e.dx.append(dx)
         e.dy.append(dy)
+
+    def _record_now(self) -> None:
+        self._record(self.state)
 
     def _finish(self, success: bool) -> Episode:
         e = self._current

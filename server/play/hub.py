@@ -1,7 +1,7 @@
 """The hub: every live game and socket of the server, the one ticker that drives them all, and the sessions.
 
 One asyncio task, :meth:`Hub.run`, ticks every live game at the tick rate, applies at most one flap per game per
-tick, and sends each game's new state as one pre-formatted text frame (:func:`demoshape.protocol.state_frame`).
+tick, and sends each game's new state as one pre-formatted text frame (:func:`demoshape.protocol.state_payload`).
 Finished episodes go to the :class:`~demoshape.server.writer.Writer` thread; once committed, the player gets a
 ``stored`` message. Nothing here waits for the database. The sockets themselves are :mod:`.socket`'s; what their
 messages do is :mod:`.messages`'.
@@ -19,6 +19,7 @@ import sys
 import time
 import uuid
 from collections import deque
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -30,6 +31,8 @@ from demoshape.core.analysis import source_agent_space
 from demoshape.core.flappy import Episode, Game, Physics
 from demoshape.protocol import OverReason
 from demoshape.server.play.live import WINDOW, LiveGame
+from demoshape.server.play.sender import ChannelTransport
+from demoshape.server.play.ws_protocol import DIRECT_FRAMES
 from demoshape.server.settings import Settings
 from demoshape.server.writer import Writer
 from demoshape.storage import data
@@ -57,21 +60,35 @@ class SessionInfo:
 class Connection:
     """One open play socket of one session."""
 
-    __slots__ = ("_asgi_send", "allowance", "closed", "game", "last", "session", "ws")
+    __slots__ = ("_asgi_send", "allowance", "closed", "direct", "game", "last", "session", "ws")
 
     def __init__(self, ws: WebSocket, session: SessionInfo, rate: float) -> None:
         self.ws = ws
-        # The ASGI send under Starlette's WebSocket.send: the ticker sends one frame per game per tick, and
-        # skipping the wrapper's state checks (the socket is known to be open here) is measurably cheaper.
+        # The ASGI send under Starlette's WebSocket.send, for servers that do not offer direct frames: skipping
+        # the wrapper's state checks (the socket is known to be open here) is measurably cheaper.
         self._asgi_send = ws._send
+        frames = ws.scope.get("extensions", {}).get(DIRECT_FRAMES)
+        self.direct: Callable[[bytes], bool] | None = None if frames is None else frames.write_text
+        """Writes one text frame straight to the transport (:mod:`.ws_protocol`); None: frames go through ASGI."""
         self.session = session
         self.game: LiveGame | None = None
         self.allowance = rate
         self.last = time.monotonic()
         self.closed = False
 
+    def frames_via(self) -> str:
+        """``sender_thread``, ``event_loop`` (direct frames) or ``asgi``."""
+        if self.direct is None:
+            return "asgi"
+        threaded = isinstance(getattr(self.direct.__self__, "transport", None), ChannelTransport)
+        return "sender_thread" if threaded else "event_loop"
+
     async def send(self, text: str) -> None:
         if self.closed:
+            return
+        if self.direct is not None:
+            if not self.direct(text.encode()):
+                self.closed = True  # closing, or dropped for not reading: the reading task cleans up
             return
         try:
             await self._asgi_send({"type": "websocket.send", "text": text})
@@ -89,7 +106,11 @@ class Hub:
         self.beacons = source_agent_space(self.physics).to_list()
         """The source task's agent space, for the page's overlay (the analyses use the same beacons)."""
         self.games: dict[str, LiveGame] = {}
+        self.groups: list[dict[str, LiveGame]] = [{} for _ in range(settings.tick_groups)]
+        """The live games in the groups the ticker takes in turn (:meth:`run`); each game is in one."""
         self.connections: set[Connection] = set()
+        self.frames_via = "none"
+        """How the newest socket's frames are written: ``sender_thread``, ``event_loop`` or ``asgi``."""
         self._acks: deque[tuple[Connection, str]] = deque()
         self._tokens: dict[str, SessionInfo] = {}
         self.allowed_origins = settings.allowed_origin_list()
@@ -165,21 +186,29 @@ class Hub:
     # --- the ticker ------------------------------------------------------------------------------
 
     async def run(self) -> None:
+        """Ticks every game at the tick rate, one group of games after the other: group ``i`` ticks ``i / N``
+        of a period after group 0. Each game still ticks once per period, but the frames of a tick go out in
+        ``N`` bursts rather than one, the players' flaps are read between them, and a flap waits for the work
+        of its own group only, not of every game (``docs/operations.md``, "How many games")."""
         loop = asyncio.get_running_loop()
         period = 1.0 / self.settings.tick_rate
+        groups = self.groups
+        step = period / len(groups)
         deadline = loop.time()
         last_housekeeping = deadline
+        turn = 0
+        work = 0.0
         while True:
-            deadline += period
+            deadline += step
             delay = deadline - loop.time()
-            if delay > 0:
-                await asyncio.sleep(delay)
-            elif delay < -5 * period:  # far behind (the machine stalled): skip ticks rather than burst
+            # Always yield, even when late: the sockets' reads (the players' flaps) run between the groups.
+            await asyncio.sleep(max(delay, 0.0))
+            if delay < -5 * period:  # far behind (the machine stalled): skip ticks rather than burst
                 self.late_ticks += int(-delay / period)
                 deadline = loop.time()
             start = time.perf_counter()
             try:
-                await self._tick_all()
+                await self._tick_all(groups[turn])
                 await self._flush_acks()
                 now = loop.time()
                 if now - last_housekeeping > 1.0:
@@ -187,16 +216,21 @@ class Hub:
                     self._housekeeping()
             except Exception:  # never let one bad game stop the others
                 log.exception("tick failed")
-            self.tick_seconds.append(time.perf_counter() - start)
-            self.ticks += 1
+            work += time.perf_counter() - start
+            turn += 1
+            if turn == len(groups):
+                turn = 0
+                self.tick_seconds.append(work)
+                work = 0.0
+                self.ticks += 1
 
-    async def _tick_all(self) -> None:
-        # The hot loop: one tick of every game. The window costs a clock increment and a look at the oldest
+    async def _tick_all(self, games: dict[str, LiveGame]) -> None:
+        # The hot loop: one tick of every game of a group. The window costs a clock increment and a look at the oldest
         # pending episode; a finished episode (every 80 ticks) and a finality go the slow way.
-        out: list[tuple[Connection, str]] = []
-        state_frame = protocol.state_frame
+        out: list[tuple[Connection, str | bytes]] = []
+        state_payload = protocol.state_payload
         window = WINDOW
-        for lg in list(self.games.values()):
+        for lg in list(games.values()):
             if lg.paused:
                 continue
             g = lg.game
@@ -215,11 +249,10 @@ class Hub:
                 if lg.planned and now - 1 in lg.planned:
                     lg.planned.discard(now - 1)
                     flap = True
-                res = g.tick(flap)
-                s = res.state
+                done = g.advance(flap)
                 tube = None
-                if res.finished is not None:
-                    lg.finished(res.finished, res.game_over)
+                if done is not None:
+                    lg.finished(done, g.over)
                     if lg.tube_due is not None:
                         k = lg.tube_due
                         lg.tube_due = None
@@ -227,15 +260,18 @@ class Hub:
                 if pending and pending[0].t[-1] + window <= now:
                     final, crash_final = self._finalize(lg)
                 ep = None if final is None else (final.index, final.success)
-                m = g.course.window_middle(g.tube)
-                text = state_frame(s.t, s.x, s.y, s.v, g.tube, m, flap, ep, tube, g.over, lg.last_stamp)
+                text = state_payload(g.t, g.x, g.y, g.v, g.tube, g.tube_middle, flap, ep, tube, g.over, lg.last_stamp)
                 out.append((lg.conn, text))
             if crash_final:
                 out.append((lg.conn, self.over(lg, OverReason.CRASHED)))
             elif now >= lg.stop_at:  # the tick limit, or a stamped end
                 out.append((lg.conn, self.end_game(lg, lg.stop_reason)))
-        for conn, text in out:
-            await conn.send(text)
+        for conn, frame in out:
+            direct = conn.direct
+            if direct is None:
+                await conn.send(frame if isinstance(frame, str) else frame.decode())
+            elif not conn.closed and not direct(frame if isinstance(frame, bytes) else frame.encode()):
+                conn.closed = True
 
     def _finalize(self, lg: LiveGame) -> tuple[Episode | None, bool]:
         """Stores the episodes that became final on this tick; the last of them, and whether it was the crash
@@ -309,6 +345,8 @@ class Hub:
             )
         )
         self.games[game_id] = lg
+        lg.group = min(range(len(self.groups)), key=lambda i: len(self.groups[i]))
+        self.groups[lg.group][game_id] = lg
         conn.game = lg
         return lg
 
@@ -345,6 +383,7 @@ class Hub:
     def over(self, lg: LiveGame, reason: str) -> str:
         """Drops a game that is over; its ``over`` frame."""
         self.games.pop(lg.game_id, None)
+        self.groups[lg.group].pop(lg.game_id, None)
         if lg.conn.game is lg:
             lg.conn.game = None
         return protocol.over_frame(lg.game_id, reason, lg.game.state.t, lg.episodes, lg.successes)

@@ -42,6 +42,7 @@ class LiveGame:
         "episodes",
         "game",
         "game_id",
+        "group",
         "last_stamp",
         "late_flaps",
         "now",
@@ -62,6 +63,8 @@ class LiveGame:
         self.conn = conn
         self.game = game
         self.game_id = game_id
+        self.group = 0
+        """The ticker's group this game is in (:meth:`Hub.run`)."""
         self.now = 0
         self.want_flap = False
         """A flap for the tick that leaves state ``now``."""
@@ -163,9 +166,9 @@ class LiveGame:
 
     def step(self, flap: bool) -> None:
         """One tick of the simulation (re-simulating; the hub's ticker inlines the same)."""
-        res = self.game.tick(flap)
-        if res.finished is not None:
-            self.finished(res.finished, res.game_over)
+        done = self.game.advance(flap)
+        if done is not None:
+            self.finished(done, self.game.over)
 
     def finished(self, e: Episode, crashed: bool) -> None:
         """An episode just finished: it waits in ``pending`` until final; a tube passed brings one into view."""

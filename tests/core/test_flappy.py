@@ -7,7 +7,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from demoshape.core.demonstrator import Skill, play
-from demoshape.core.flappy import Game, Physics, replay
+from demoshape.core.flappy import BirdState, Course, Game, Physics, collides, replay, start_state, step
 
 PHYSICS = Physics()
 
@@ -108,3 +108,47 @@ def test_the_default_demonstrator_passes_most_tubes_and_a_clumsy_one_fewer() -> 
     good, clumsy = rate(Skill()), rate(Skill(skill=0.2, miss=0.5, spurious=0.05))
     assert good > 0.8
     assert clumsy < good - 0.2
+
+
+def _reference_game(seed: int, physics: Physics, flaps: list[bool]) -> list[tuple[float, ...]]:
+    """The bird's states and the counting states, tick by tick, from :func:`step` and :func:`collides` alone
+    (what :meth:`Game.advance` inlines)."""
+    course = Course(seed, physics)
+    s = start_state(physics)
+    tube = 0
+    out = []
+    for flap in flaps:
+        s = step(s, flap, physics)
+        crashed = collides(s, tube, course, physics)
+        out.append((s.t, s.x, s.y, s.v, course.right_edge(tube) - s.x, s.y - course.window_middle(tube)))
+        if crashed:
+            break
+        if s.x >= course.right_edge(tube):
+            tube += 1
+    return out
+
+
+@settings(max_examples=150, deadline=None)
+@given(
+    seed=st.integers(0, 2**63 - 1),
+    flaps=st.lists(st.booleans(), min_size=1, max_size=400),
+    gravity=st.floats(-0.5, -0.01),
+    impulse=st.floats(0.5, 5.0),
+    radius=st.floats(0.5, 6.0),
+)
+def test_the_inlined_tick_takes_the_reference_steps_bit_for_bit(
+    seed: int, flaps: list[bool], gravity: float, impulse: float, radius: float
+) -> None:
+    physics = Physics(gravity=gravity, flap_velocity=impulse, bird_radius=radius)
+    want = _reference_game(seed, physics, flaps)
+    game = Game(seed, physics)
+    got = []
+    for flap in flaps:
+        tube = game.tube
+        game.advance(flap)
+        e = game.episodes[-1] if game.tube != tube else game.current
+        got.append((game.t, game.x, game.y, game.v, e.dx[-1], e.dy[-1]))
+        if game.over:
+            break
+    assert got == want  # == on floats: the same bits (no NaN can arise here)
+    assert game.state == BirdState(game.t, game.x, game.y, game.v)

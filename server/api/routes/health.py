@@ -12,6 +12,7 @@ from pydantic import BaseModel, Field
 from demoshape.server.api.deps import DbDep, HubDep, SettingsDep
 from demoshape.server.errors import ApiError
 from demoshape.storage import data
+from demoshape.server.play.ws_protocol import PlayWebSocketProtocol
 from demoshape.storage.db import ping
 
 router = APIRouter(tags=["health"])
@@ -37,6 +38,10 @@ class HealthOut(BaseModel):
     writes_pending: int
     writes_failed: int
     tick_ms: TickMs
+    frames_via: Literal["sender_thread", "event_loop", "asgi", "none"] = Field(
+        description="how the last play socket's frames are written (server/play/ws_protocol.py); none: no socket yet"
+    )
+    slow_sockets_dropped: int = Field(description="play sockets dropped because their client stopped reading")
     instance: str = Field(description="which process answered: DEMOSHAPE_INSTANCE / serve --instance")
     pid: int = Field(description="that process's id")
     host: str = Field(description="the machine (or container) it runs on")
@@ -76,6 +81,8 @@ def health(db: DbDep, hub: HubDep, settings: SettingsDep) -> dict[str, Any]:
         "writes_pending": hub.writer.pending(),
         "writes_failed": hub.writer.stats.failures,
         "tick_ms": hub.tick_ms(),
+        "frames_via": hub.frames_via,
+        "slow_sockets_dropped": PlayWebSocketProtocol.slow_dropped,
         **_process(settings),
     }
 
