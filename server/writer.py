@@ -80,7 +80,9 @@ class Writer:
         self._to_mark: set[str] = set()
         """Poisoned games whose row still says ``playing``: marked on the next successful transaction."""
         self._batch = batch
-        self._queue: queue.SimpleQueue[_Item | None] = queue.SimpleQueue()
+        self._queue: queue.SimpleQueue[list[_Item] | None] = queue.SimpleQueue()
+        self._held: list[_Item] = []
+        """Items held by the event loop's thread until :meth:`hand_over`."""
         self._thread = threading.Thread(target=self._run, name="demoshape-writer", daemon=True)
         self.stats = WriterStats()
         # Two counters, each written by one thread only (no lock: a lock taken on every submit made the ticker
@@ -94,13 +96,27 @@ class Writer:
     def submit(self, record: Record, ack: Any = None) -> None:
         """Queues a write; ``ack`` is handed to ``on_stored`` once it is committed."""
         self._submitted += 1
-        self._queue.put(_Item(record, ack))
+        self._queue.put([_Item(record, ack)])
+
+    def hold(self, record: Record, ack: Any = None) -> None:
+        """:meth:`submit` without waking the thread: the item waits for the next :meth:`hand_over`. The ticker
+        holds what a group of games produced and hands it over once per group (waking the thread for each item
+        made the ticker wait for the GIL each time)."""
+        self._submitted += 1
+        self._held.append(_Item(record, ack))
+
+    def hand_over(self) -> None:
+        """Passes the held items to the thread (one wake-up)."""
+        if self._held:
+            items, self._held = self._held, []
+            self._queue.put(items)
 
     def pending(self) -> int:
         return self._submitted - self._written
 
     def stop(self, timeout: float = 60.0) -> None:
-        """Writes everything queued so far, then ends the thread."""
+        """Writes everything queued (and held) so far, then ends the thread."""
+        self.hand_over()
         self._queue.put(None)
         self._thread.join(timeout)
 
@@ -110,7 +126,7 @@ class Writer:
             first = self._queue.get()
             if first is None:
                 break
-            items = [first]
+            items = list(first)
             while len(items) < self._batch:
                 try:
                     nxt = self._queue.get_nowait()
@@ -119,8 +135,9 @@ class Writer:
                 if nxt is None:
                     stopping = True
                     break
-                items.append(nxt)
-            self._write(items)
+                items.extend(nxt)
+            for at in range(0, len(items), self._batch):
+                self._write(items[at : at + self._batch])
 
     def _write(self, items: list[_Item]) -> None:
         start = time.perf_counter()

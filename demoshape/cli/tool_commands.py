@@ -50,6 +50,10 @@ def add_commands(sub: argparse._SubParsersAction[Any]) -> None:
     b.add_argument("--server", help="bench server: URL of a running server (default: start one)")
     b.add_argument("--bots", type=int, default=500, help="bench server: concurrent bot games")
     b.add_argument("--seconds", type=float, default=20.0, help="bench server: duration")
+    b.add_argument(
+        "--processes", type=int, default=1, help="bench server: server processes to start (several: behind HAProxy)"
+    )
+    b.add_argument("--database", help="bench server: the started servers' database (several: PostgreSQL)")
     b.add_argument("--delays", default="0,25,50,100,150", help="bench latency: one-way delays, ms")
     b.add_argument("--jitter", type=float, default=10.0, help="bench latency: +- jitter of the jittered rows, ms")
     b.add_argument("--jitter-at", default="50,100", help="bench latency: delays also run with jitter ('' none)")
@@ -98,7 +102,9 @@ def _bench(args: argparse.Namespace) -> int:
     if args.what == "server":
         from demoshape.tools.server_bench import run_server_bench
 
-        return run_server_bench(args.server, args.bots, args.seconds, args.json)
+        return run_server_bench(
+            args.server, args.bots, args.seconds, args.json, args.processes, getattr(args, "database", None)
+        )
     from demoshape.tools.core_bench import run_core_bench
 
     figures = run_core_bench()

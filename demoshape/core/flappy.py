@@ -246,8 +246,10 @@ class Game:
         return TickResult(state=self.state, finished=finished, game_over=self.over)
 
     def advance(self, flap: bool) -> Episode | None:
-        """Advance one tick, applying a flap if asked; the episode this tick finished, if any (:meth:`tick`
-        without building its result)."""
+        """Advance one tick, applying a flap if asked; the episode this tick finished, if any.
+
+        :meth:`tick` without building its result.
+        """
         if self.over:
             raise RuntimeError("the game is over")
         if self.tube != self._tube_of_cache:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import asyncio
 import contextlib
+import io
 import json
 import os
 import subprocess
@@ -26,6 +27,7 @@ import httpx
 import numpy as np
 
 from demoshape.tools.devserver import free_port, start_server
+from demoshape.tools.proxy import Backend, Proxy
 
 WORKER_BOTS = 1000
 """Bots per worker process before a second worker is used (a bot of :mod:`demoshape.tools.loadbots` costs a few
@@ -71,31 +73,60 @@ def _worker(args: argparse.Namespace) -> int:
     return 0
 
 
-def run_server_bench(server_url: str | None, bots: int, seconds: float, as_json: bool) -> int:
-    """K bots for T seconds; exit code 0 when the targets hold (>= 29.5 ticks/s, p99 <= 50 ms, none lost)."""
-    proc = None
-    tmp = None
-    token = os.environ.get("DEMOSHAPE_RESEARCHER_TOKEN")  # a running server's, to count the stored episodes
-    if server_url is None:
-        tmp = tempfile.TemporaryDirectory(prefix="demoshape-bench-")
-        port = free_port()
-        token = uuid.uuid4().hex
-        proc = start_server(Path(tmp.name), port, env={"DEMOSHAPE_RESEARCHER_TOKEN": token})
-        server_url = f"http://127.0.0.1:{port}"
-    try:
+def run_server_bench(
+    server_url: str | None,
+    bots: int,
+    seconds: float,
+    as_json: bool,
+    processes: int = 1,
+    database: str | None = None,
+) -> int:
+    """K bots for T seconds; exit code 0 when the targets hold (>= 29.5 ticks/s, p99 <= 50 ms, none lost).
+
+    Without ``server_url``: ``processes`` servers are started on ``database`` (default: a temporary SQLite file,
+    for one process only), with HAProxy in front of them when there are several (:mod:`.proxy`); the bots then
+    connect through it, as a lab's players would."""
+    if server_url is not None:
+        token = os.environ.get("DEMOSHAPE_RESEARCHER_TOKEN")  # a running server's, to count the stored episodes
         return _bench(server_url.rstrip("/"), bots, seconds, as_json, token)
-    finally:
-        if proc is not None:
-            proc.terminate()
-            try:
-                proc.wait(30)
-            except subprocess.TimeoutExpired:
-                proc.kill()
-        if tmp is not None:
-            tmp.cleanup()
+    if processes > 1 and (database is None or database.startswith("sqlite")):
+        raise SystemExit("several processes share one PostgreSQL: give --database postgresql+psycopg://...")
+    token = uuid.uuid4().hex
+    env = {"DEMOSHAPE_RESEARCHER_TOKEN": token, "DEMOSHAPE_EMBEDDED_WORKER": "false"}
+    procs: list[subprocess.Popen[bytes]] = []
+    proxy = None
+    with tempfile.TemporaryDirectory(prefix="demoshape-bench-") as tmp:
+        try:
+            backends = []
+            for i in range(processes):
+                port = free_port()
+                root = Path(tmp) / f"app{i + 1}"
+                root.mkdir()
+                procs.append(
+                    start_server(root, port, env={**env, "DEMOSHAPE_INSTANCE": f"app{i + 1}"}, database=database)
+                )
+                backends.append(Backend(f"app{i + 1}", f"127.0.0.1:{port}"))
+            url = f"http://{backends[0].address}"
+            if processes > 1:
+                proxy = Proxy(Path(tmp), free_port(), free_port(), backends).start()
+                url = proxy.url
+            return _bench(url, bots, seconds, as_json, token, [f"http://{b.address}" for b in backends])
+        finally:
+            if proxy is not None:
+                proxy.stop()
+            for proc in procs:
+                proc.terminate()
+            for proc in procs:
+                try:
+                    proc.wait(30)
+                except subprocess.TimeoutExpired:
+                    proc.kill()
 
 
-def _bench(url: str, bots: int, seconds: float, as_json: bool, token: str | None) -> int:
+def _bench(
+    url: str, bots: int, seconds: float, as_json: bool, token: str | None, backends: list[str] | None = None
+) -> int:
+    """The run itself, against ``url`` (``backends``: the processes behind it, asked one by one for health)."""
     player = f"bench-{uuid.uuid4().hex[:8]}"
     workers = max(1, -(-bots // WORKER_BOTS))
     shares = [bots // workers + (1 if i < bots % workers else 0) for i in range(workers)]
@@ -125,12 +156,7 @@ def _bench(url: str, bots: int, seconds: float, as_json: bool, token: str | None
     for p in procs:
         out, _ = p.communicate(timeout=seconds + 180)
         results.append(json.loads(out))
-    health = httpx.get(f"{url}/api/health", timeout=30).json()
-    for _ in range(100):  # the writer has committed everything the bots were told about; wait for the rest
-        if health.get("writes_pending", 0) == 0:
-            break
-        time.sleep(0.1)
-        health = httpx.get(f"{url}/api/health", timeout=30).json()
+    healths = [_settled_health(u) for u in (backends or [url])]
     auth = {"Authorization": f"Bearer {token}"} if token else {}  # the demonstrations need the researcher token
     in_db = httpx.get(
         f"{url}/api/demonstrations", params={"player": player, "limit": 1}, headers=auth, timeout=60
@@ -155,7 +181,8 @@ def _bench(url: str, bots: int, seconds: float, as_json: bool, token: str | None
         "episodes_acknowledged": stored_acks,
         "episodes_in_database": in_db,
         "errors": errors[:10],
-        "server": health,
+        "processes": len(healths),
+        "server": healths[0] if len(healths) == 1 else healths,
     }
     ok = (
         rates.size > 0
@@ -170,7 +197,10 @@ def _bench(url: str, bots: int, seconds: float, as_json: bool, token: str | None
         print(json.dumps(report))
     else:
         t, la = report["ticks_per_second"], report["latency_ms"]
-        print(f"{bots} bots for {seconds:g} s ({report['games']} games, {workers} bot processes)")
+        print(
+            f"{bots} bots for {seconds:g} s ({report['games']} games, {workers} bot processes, "
+            f"{len(healths)} server processes)"
+        )
         print(f"  ticks/s per game: min {t['min']:.2f}  p1 {t['p1']:.2f}  mean {t['mean']:.2f}")
         print(f"  flap-to-state latency: p50 {la['p50']:.1f} ms  p99 {la['p99']:.1f} ms  ({la['samples']} flaps)")
         print(f"  episodes: {finished} finished, {stored_acks} acknowledged, {in_db} in the database")
@@ -178,6 +208,48 @@ def _bench(url: str, bots: int, seconds: float, as_json: bool, token: str | None
             print(f"  error: {e}")
         print("  OK" if ok else "  NOT MET")
     return 0 if ok else 1
+
+
+def run_ladder(
+    ladder: list[int], runs: int, seconds: float, processes: int, database: str | None, server_url: str | None
+) -> int:
+    """The largest K that holds: ``runs`` runs at each K of ``ladder`` (fresh servers each run), a line per run
+    with the load average before it, and the largest K whose runs all held. Exit code 0 if one did."""
+    held = []
+    print(f"server processes: {processes}; {runs} runs of {seconds:g} s per K; database: {database or 'SQLite'}")
+    print(f"{'K':>6} {'run':>4} {'load':>5} {'tps min':>8} {'p50 ms':>7} {'p99 ms':>7} {'stored':>13}  result")
+    for k in ladder:
+        oks = []
+        for r in range(runs):
+            load = os.getloadavg()[0]
+            out = io.StringIO()
+            with contextlib.redirect_stdout(out):
+                run_server_bench(server_url, k, seconds, True, processes, database)
+            rep = json.loads(out.getvalue().strip().splitlines()[-1])
+            t, la = rep["ticks_per_second"], rep["latency_ms"]
+            stored = f"{rep['episodes_in_database']}/{rep['episodes_finished']}"
+            print(
+                f"{k:>6} {r + 1:>4} {load:>5.2f} {t['min'] or 0:>8.2f} {la['p50'] or 0:>7.1f} {la['p99'] or 0:>7.1f} "
+                f"{stored:>13}  {'OK' if rep['ok'] else 'NOT MET'}",
+                flush=True,
+            )
+            oks.append(rep["ok"])
+        if all(oks):
+            held.append(k)
+    best = max(held, default=None)
+    print(f"largest K that held {runs} of {runs} runs: {best if best is not None else 'none'}")
+    return 0 if best is not None else 1
+
+
+def _settled_health(url: str) -> dict[str, Any]:
+    """A server's ``/api/health`` once its writer has committed everything the bots were told about."""
+    health = httpx.get(f"{url}/api/health", timeout=30).json()
+    for _ in range(100):
+        if health.get("writes_pending", 0) == 0:
+            break
+        time.sleep(0.1)
+        health = httpx.get(f"{url}/api/health", timeout=30).json()
+    return dict(health)
 
 
 def _q(values: np.ndarray, q: float) -> float | None:
@@ -193,10 +265,17 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--player", default="bench")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--json", action="store_true")
+    p.add_argument("--processes", type=int, default=1, help="servers to start (several: behind HAProxy)")
+    p.add_argument("--database", default=None, help="the servers' database (several processes: PostgreSQL)")
+    p.add_argument("--ladder", default=None, help="comma-separated K: find the largest that holds every run")
+    p.add_argument("--runs", type=int, default=3, help="runs per K of --ladder")
     args = p.parse_args(argv)
     if args.worker:
         return _worker(args)
-    return run_server_bench(args.server, args.bots, args.seconds, args.json)
+    if args.ladder:
+        ks = [int(k) for k in args.ladder.split(",")]
+        return run_ladder(ks, args.runs, args.seconds, args.processes, args.database, args.server)
+    return run_server_bench(args.server, args.bots, args.seconds, args.json, args.processes, args.database)
 
 
 if __name__ == "__main__":

@@ -40,6 +40,9 @@ from demoshape.storage.models import GameStatus
 
 log = logging.getLogger("demoshape.play")
 
+FULL_COLLECTION_AFTER = 100
+"""Middle-generation collections between two full ones: Python's default is 10 (:meth:`Hub.start`)."""
+
 TUBES_AHEAD = 3
 """Tube windows a client knows ahead of the bird (the next one and two more), enough to draw the screen."""
 
@@ -80,7 +83,7 @@ class Connection:
         """``sender_thread``, ``event_loop`` (direct frames) or ``asgi``."""
         if self.direct is None:
             return "asgi"
-        threaded = isinstance(getattr(self.direct.__self__, "transport", None), ChannelTransport)
+        threaded = isinstance(getattr(getattr(self.direct, "__self__", None), "transport", None), ChannelTransport)
         return "sender_thread" if threaded else "event_loop"
 
     async def send(self, text: str) -> None:
@@ -131,6 +134,12 @@ class Hub:
         # Move what start-up made (modules, the app) out of the collector's way: full collections stay short.
         gc.collect()
         gc.freeze()
+        # A full collection scans every live object: with 1,000 play sockets (their coroutine chains, protocol
+        # objects, games) about 200,000, which takes 40-190 ms here, and the games' episodes (alive for seconds,
+        # then freed by reference counting) brought one every ~8 s. Ten times fewer of them; the young
+        # generations, which find the little cyclic garbage a server makes, run as often as before.
+        young, middle, old = gc.get_threshold()
+        gc.set_threshold(young, middle, max(old, FULL_COLLECTION_AFTER))
         self.writer.start()
         self._task = asyncio.get_running_loop().create_task(self.run(), name="demoshape-ticker")
 
@@ -209,6 +218,7 @@ class Hub:
             start = time.perf_counter()
             try:
                 await self._tick_all(groups[turn])
+                self.writer.hand_over()  # what this group and the sockets' messages since the last one produced
                 await self._flush_acks()
                 now = loop.time()
                 if now - last_housekeeping > 1.0:
@@ -334,7 +344,7 @@ class Hub:
             conn, Game(seed, self.physics), game_id, revealed=TUBES_AHEAD - 1, stop_at=self.settings.max_game_ticks
         )
         info = conn.session
-        self.writer.submit(
+        self.writer.hold(
             data.NewGame(
                 game_id=game_id,
                 session_id=info.id,
@@ -378,7 +388,7 @@ class Hub:
             end_reason=reason,
             meta=lg.meta() if status else None,
         )
-        self.writer.submit(record, ack=(lg.conn, ack))
+        self.writer.hold(record, ack=(lg.conn, ack))
 
     def over(self, lg: LiveGame, reason: str) -> str:
         """Drops a game that is over; its ``over`` frame."""

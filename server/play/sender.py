@@ -94,8 +94,8 @@ class Sender:
 
     # --- the event loop's side ---------------------------------------------------------------------------
 
-    def write(self, ch: Channel, data: bytes) -> None:
-        """Queues ``data`` for ``ch``; handed to the thread at the end of this turn of the loop (or at the next
+    def write(self, ch: Channel, data: bytes | object) -> None:
+        """Queues ``data`` (or :data:`_CLOSE`) for ``ch``; handed to the thread at the end of this turn of the loop (or at the next
         :meth:`flush`)."""
         self._pending.append((ch, data))
         if not self._scheduled:
@@ -218,7 +218,7 @@ class ChannelTransport:
 
     def write(self, data: bytes | bytearray | memoryview) -> None:
         if not self._closing and data:
-            self._sender.write(self.channel, bytes(data))
+            self._sender.write(self.channel, bytes(data))  # bytes() of bytes is the same object: no copy
 
     def close(self) -> None:
         if not self._closing:

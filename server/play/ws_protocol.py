@@ -90,7 +90,8 @@ class PlayWebSocketProtocol(WebSocketsSansIOProtocol):
         transport = self.transport
         if transport.is_closing():
             return False
-        transport.write(text_frame(payload))
+        n = len(payload)
+        transport.write(bytes((_TEXT_FIN, n)) + payload if n < 126 else text_frame(payload))
         return True
 
     def pause_writing(self) -> None:

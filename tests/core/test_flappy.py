@@ -116,7 +116,7 @@ def _reference_game(seed: int, physics: Physics, flaps: list[bool]) -> list[tupl
     course = Course(seed, physics)
     s = start_state(physics)
     tube = 0
-    out = []
+    out: list[tuple[float, ...]] = []
     for flap in flaps:
         s = step(s, flap, physics)
         crashed = collides(s, tube, course, physics)

@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import asyncio
 import base64
+import itertools
 import json
 import os
-import re
 import socket
 import struct
 import threading
@@ -124,7 +124,7 @@ def test_a_client_that_stops_reading_is_dropped_and_stalls_nobody(tmp_path: Path
         health = live.get("/api/health")
         assert health["frames_via"] == "sender_thread"
         assert health["slow_sockets_dropped"] == 1
-        gaps = [b - a for a, b in zip(times, times[1:], strict=False)]
+        gaps = [b - a for a, b in itertools.pairwise(times)]
         # A state comes every 33 ms; a stalled ticker leaves a gap as long as the stall (seconds).
         assert max(gaps) < 1.5, f"the reader's states stopped for {max(gaps):.1f} s"
         assert len(times) > 150

@@ -11,8 +11,8 @@ from pydantic import BaseModel, Field
 
 from demoshape.server.api.deps import DbDep, HubDep, SettingsDep
 from demoshape.server.errors import ApiError
-from demoshape.storage import data
 from demoshape.server.play.ws_protocol import PlayWebSocketProtocol
+from demoshape.storage import data
 from demoshape.storage.db import ping
 
 router = APIRouter(tags=["health"])

@@ -62,6 +62,7 @@ from .game_out_meta_type_0 import GameOutMetaType0
 from .game_out_physics import GameOutPhysics
 from .game_out_source import GameOutSource
 from .health_out import HealthOut
+from .health_out_frames_via import HealthOutFramesVia
 from .imported import Imported
 from .inactivity import Inactivity
 from .job_kind import JobKind
@@ -222,6 +223,7 @@ __all__ = (
     "GameOutPhysics",
     "GameOutSource",
     "HealthOut",
+    "HealthOutFramesVia",
     "Imported",
     "Inactivity",
     "JobKind",

@@ -8,6 +8,7 @@ from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
 
+from ..models.health_out_frames_via import HealthOutFramesVia
 from typing import cast
 from typing import Literal, cast
 
@@ -37,6 +38,9 @@ class HealthOut:
             writes_pending (int):
             writes_failed (int):
             tick_ms (TickMs): The ticker's own work per tick (ms) over the last 10,000 ticks; null before the first tick.
+            frames_via (HealthOutFramesVia): how the last play socket's frames are written (server/play/ws_protocol.py);
+                none: no socket yet
+            slow_sockets_dropped (int): play sockets dropped because their client stopped reading
             instance (str): which process answered: DEMOSHAPE_INSTANCE / serve --instance
             pid (int): that process's id
             host (str): the machine (or container) it runs on
@@ -53,6 +57,8 @@ class HealthOut:
     writes_pending: int
     writes_failed: int
     tick_ms: TickMs
+    frames_via: HealthOutFramesVia
+    slow_sockets_dropped: int
     instance: str
     pid: int
     host: str
@@ -86,6 +92,10 @@ class HealthOut:
 
         tick_ms = self.tick_ms.to_dict()
 
+        frames_via = self.frames_via.value
+
+        slow_sockets_dropped = self.slow_sockets_dropped
+
         instance = self.instance
 
         pid = self.pid
@@ -107,6 +117,8 @@ class HealthOut:
             "writes_pending": writes_pending,
             "writes_failed": writes_failed,
             "tick_ms": tick_ms,
+            "frames_via": frames_via,
+            "slow_sockets_dropped": slow_sockets_dropped,
             "instance": instance,
             "pid": pid,
             "host": host,
@@ -147,6 +159,13 @@ class HealthOut:
 
 
 
+        frames_via = HealthOutFramesVia(d.pop("frames_via"))
+
+
+
+
+        slow_sockets_dropped = d.pop("slow_sockets_dropped")
+
         instance = d.pop("instance")
 
         pid = d.pop("pid")
@@ -165,6 +184,8 @@ class HealthOut:
             writes_pending=writes_pending,
             writes_failed=writes_failed,
             tick_ms=tick_ms,
+            frames_via=frames_via,
+            slow_sockets_dropped=slow_sockets_dropped,
             instance=instance,
             pid=pid,
             host=host,
