@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import asyncio
 import logging
 import os
 import secrets
@@ -37,10 +38,10 @@ from demoshape.server.api.routes import (
     withdrawals,
 )
 from demoshape.server.embedded_worker import EmbeddedWorker
+from demoshape.server.instances import Liveness
 from demoshape.server.play.hub import Hub
 from demoshape.server.play.socket import router as play_router
 from demoshape.server.settings import Settings
-from demoshape.storage import data
 from demoshape.storage.db import make_engine, make_sessionmaker, upgrade
 
 log = logging.getLogger("demoshape.app")
@@ -80,10 +81,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         engine = make_engine(settings.resolved_database_url())
         upgrade(engine)
         maker = make_sessionmaker(engine)
-        with maker.begin() as db:
-            stale = data.mark_interrupted(db)
-        if stale:
-            log.warning("%d games were left playing by a previous server: marked interrupted", stale)
+        liveness = Liveness(settings, maker)
+        liveness.start()  # before the ticker: marks the games no live process plays (docs/operations.md)
+        app.state.liveness = liveness
         app.state.engine = engine
         app.state.sessions = maker
         app.state.researcher_token = researcher_token(settings)
@@ -101,6 +101,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             if worker is not None:
                 worker.stop()
             await hub.stop()
+            await asyncio.to_thread(liveness.stop)
             engine.dispose()
 
     app = FastAPI(

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from pydantic import Field
+from pydantic import Field, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 from demoshape.server.jobs.config import WorkerConfig
@@ -60,6 +60,22 @@ class Settings(BaseSettings):
     instance: str | None = Field(None, min_length=1, max_length=64, pattern=r"^[A-Za-z0-9._:-]+$")
     """This process's name in ``/api/health`` when several serve one database behind a proxy (default: the
     host name and port of ``serve``, e.g. ``box:8001``)."""
+
+    instance_heartbeat_seconds: float = Field(2.0, gt=0, le=60)
+    """How often a ``serve`` process refreshes its liveness row (``server_instances.last_seen``): one small
+    UPDATE, from a thread that the ticker never waits for."""
+    instance_stale_seconds: float = Field(30.0, gt=0)
+    """A process whose liveness row is older than this is dead: the others mark its ``playing`` games
+    ``interrupted``. Fifteen beats: a process starved by a loaded machine (start-up took 46 s at a load average
+    of 14) or a database failover of a few seconds is never taken for dead, while a dead one's games read
+    ``interrupted`` within half a minute. Nothing waits for that mark (its stored episodes are intact either way),
+    and a live game wrongly marked is set right when it ends. At least three heartbeats."""
+
+    @model_validator(mode="after")
+    def _stale_after_heartbeats(self) -> Settings:
+        if self.instance_stale_seconds < 3 * self.instance_heartbeat_seconds:
+            raise ValueError("instance_stale_seconds must be at least 3 x instance_heartbeat_seconds")
+        return self
 
     def allowed_origin_list(self) -> list[str] | None:
         """The configured socket origins (normalised, without a trailing slash), or None for same-host."""

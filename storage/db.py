@@ -6,12 +6,16 @@ functions take that session and never commit.
 
 from __future__ import annotations
 
+import contextlib
+import fcntl
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from alembic import command
 from alembic.config import Config
-from sqlalchemy import CursorResult, Engine, Executable, create_engine, event, inspect, text
+from sqlalchemy import Connection, CursorResult, Engine, Executable, create_engine, event, inspect, text
 from sqlalchemy.exc import OperationalError
 from sqlalchemy.orm import Session, sessionmaker
 
@@ -87,18 +91,49 @@ def alembic_config(engine: Engine | None = None) -> Config:
 
 
 def upgrade(engine: Engine, revision: str = "head") -> None:
-    """Applies the migrations up to ``revision`` (on start, and in the tests)."""
+    """Applies the migrations up to ``revision`` (on start, and in the tests), one process at a time: several
+    servers starting at once on an empty database would otherwise all create the tables (:func:`migration_lock`)."""
     cfg = alembic_config(engine)
-    with engine.begin() as conn:
+    with migration_lock(engine) as conn:
         cfg.attributes["connection"] = conn
         command.upgrade(cfg, revision)
 
 
 def downgrade(engine: Engine, revision: str) -> None:
     cfg = alembic_config(engine)
-    with engine.begin() as conn:
+    with migration_lock(engine) as conn:
         cfg.attributes["connection"] = conn
         command.downgrade(cfg, revision)
+
+
+MIGRATION_LOCK_KEY = 0x64656D6F_73686170
+"""PostgreSQL advisory lock key of the migrations ("demoshap" in ASCII): one constant for every process."""
+
+
+@contextmanager
+def migration_lock(engine: Engine) -> Iterator[Connection]:
+    """A transaction that holds the database's migration lock: the migrations run in it (env.py uses this
+    connection), so a second process waits, then finds the schema at head and does nothing.
+
+    PostgreSQL: a transaction-level advisory lock, released by the commit that also makes the new schema visible
+    (PostgreSQL's DDL is transactional). SQLite: an exclusive ``flock`` on ``<database file>.migrate-lock`` beside
+    the file (Python's sqlite3 opens no transaction before DDL, so no SQLite lock would span the upgrade); an in-memory
+    database is one process's own.
+    """
+    database = engine.url.database
+    lock_path = (
+        Path(database + ".migrate-lock")
+        if engine.dialect.name == "sqlite" and database not in (None, "", ":memory:")
+        else None
+    )
+    with contextlib.ExitStack() as stack:
+        if lock_path is not None:
+            f = stack.enter_context(open(lock_path, "a+b"))
+            fcntl.flock(f.fileno(), fcntl.LOCK_EX)  # released when the file closes (or the process dies)
+        with engine.begin() as conn:
+            if engine.dialect.name == "postgresql":
+                conn.execute(text("SELECT pg_advisory_xact_lock(:key)"), {"key": MIGRATION_LOCK_KEY})
+            yield conn
 
 
 class DatabaseUnreachable(RuntimeError):

@@ -145,6 +145,9 @@ class GameRecord(Base):
     meta: Mapped[dict[str, Any] | None] = mapped_column(JSON, nullable=True)
     """How the game was played: the protocol, its window, late flaps and rewinds, the client's prediction
     counts (``docs/protocol.md``); null for games before protocol v2."""
+    server_instance: Mapped[str | None] = mapped_column(String(64), nullable=True)
+    """The ``serve`` process (its instance name) that plays the game live; null for imported games and games
+    stored before migration 0007. Lets a process restarting mark interrupted only the games of dead processes."""
 
     player: Mapped[Player] = relationship()
     episodes: Mapped[list[EpisodeRecord]] = relationship(
@@ -467,3 +470,17 @@ class WithdrawnMark(Base):
     target_id: Mapped[str] = mapped_column(String(32))
     episodes: Mapped[int] = mapped_column(Integer)
     """How many of its episodes this withdrawal deleted."""
+
+
+class ServerInstance(Base):
+    """A ``serve`` process's liveness record: upserted at its start, ``last_seen`` refreshed every few seconds
+    (``storage.instances``). A process whose ``last_seen`` is stale is dead; its ``playing`` games get marked."""
+
+    __tablename__ = "server_instances"
+
+    name: Mapped[str] = mapped_column(String(64), primary_key=True)
+    """``serve --instance`` / ``DEMOSHAPE_INSTANCE`` (``games.server_instance``)."""
+    host: Mapped[str] = mapped_column(String(255))
+    pid: Mapped[int] = mapped_column(Integer)
+    started_at: Mapped[datetime] = mapped_column(DateTime(timezone=True))
+    last_seen: Mapped[datetime] = mapped_column(DateTime(timezone=True))

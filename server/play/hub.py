@@ -29,6 +29,7 @@ from demoshape import protocol
 from demoshape.core.analysis import source_agent_space
 from demoshape.core.flappy import Episode, Game, Physics
 from demoshape.protocol import OverReason
+from demoshape.server.instances import instance_name
 from demoshape.server.play.live import WINDOW, LiveGame
 from demoshape.server.settings import Settings
 from demoshape.server.writer import Writer
@@ -306,6 +307,7 @@ class Hub:
                 source=info.source,
                 seed=seed,
                 physics=self.physics.to_dict(),
+                server_instance=instance_name(self.settings),
             )
         )
         self.games[game_id] = lg

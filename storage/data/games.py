@@ -58,6 +58,8 @@ class NewGame:
     source: str
     seed: int
     physics: dict[str, Any]
+    server_instance: str | None = None
+    """The instance name of the process that plays it (``games.server_instance``)."""
 
 
 @dataclass(frozen=True)
@@ -94,6 +96,7 @@ def write_batch(db: Session, games: Sequence[NewGame], episodes: Sequence[Finish
                     "end_reason": None,
                     "started_at": now,
                     "ended_at": None,
+                    "server_instance": g.server_instance,
                 }
                 for g in games
             ],
