@@ -162,7 +162,8 @@ def write_batch(db: Session, games: Sequence[NewGame], episodes: Sequence[Finish
 
 
 def mark_interrupted(db: Session) -> int:
-    """Games left ``playing`` by a server that died: their episode in flight is lost, the rest is intact."""
+    """Every game still ``playing``, as left by a server that died: their episode in flight is lost, the rest is
+    intact. Only for a database no server runs on: a server marks only dead instances' games (``storage.instances``)."""
     return rows_changed(
         db,
         update(GameRecord)
