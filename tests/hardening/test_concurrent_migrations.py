@@ -1,9 +1,10 @@
 """Three processes migrating one empty database at the same moment (several servers started together): all come
 up and the schema is at head, on a real PostgreSQL and a real SQLite file. Without ``storage.db.migration_lock``
-the losers fail with a duplicate table or version row.
+the losers fail with a duplicate table or version row; and on a new SQLite file, without ``storage.db._wal``'s
+retries, with ``database is locked`` as the first connections race to set WAL mode.
 
-Each process connects and loads the migration scripts first, says so and waits for a go on its stdin, so the three
-upgrades start within a millisecond of each other; several rounds make the race all but certain."""
+Each process loads the migration scripts first, says so and waits for a go on its stdin, so the three connect and
+upgrade within a millisecond of each other; several rounds make the races all but certain."""
 
 from __future__ import annotations
 
@@ -27,11 +28,11 @@ import sys
 from alembic.script import ScriptDirectory
 from demoshape.storage.db import alembic_config, make_engine, upgrade
 engine = make_engine(sys.argv[1])
-with engine.connect():
-    pass
 list(ScriptDirectory.from_config(alembic_config(engine)).walk_revisions())
 print("ready", flush=True)
 sys.stdin.readline()
+with engine.connect():  # outside the migration lock, as a worker or tool may: on a new SQLite file, all three
+    pass  # race to set WAL mode
 upgrade(engine)
 """
 HEAD = ScriptDirectory.from_config(alembic_config()).get_current_head()
