@@ -83,10 +83,12 @@ class Bot:
         if protocol.is_state(raw):  # the common case, no dispatch on the parsed type
             msg = protocol.parse(raw)
             now = time.perf_counter()
-            if self.ticks == 0:
-                self.first = now
-            self.ticks += 1
-            self.last = now
+            if not self.stopping:  # the tick rate counts up to the run's end, not the end itself: then every bot
+                # ends its game in the same instant, a burst of the load generator's own making
+                if self.ticks == 0:
+                    self.first = now
+                self.ticks += 1
+                self.last = now
             if self.sent_at and msg["a"] >= self.sent_stamp:  # the state that includes the flap
                 if now >= self.steady:
                     self.tally.latencies.append(now - self.sent_at)

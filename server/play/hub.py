@@ -48,6 +48,14 @@ TUBES_AHEAD = 3
 """Tube windows a client knows ahead of the bird (the next one and two more), enough to draw the screen."""
 
 
+def _quantiles_ms(seconds: deque[float]) -> dict[str, float | None]:
+    values = sorted(seconds)
+    if not values:
+        return {"p50": None, "p99": None, "max": None}
+    pick = lambda q: round(values[min(len(values) - 1, int(q * len(values)))] * 1000, 3)  # noqa: E731
+    return {"p50": pick(0.5), "p99": pick(0.99), "max": round(values[-1] * 1000, 3)}
+
+
 def hash_token(token: str) -> str:
     return hashlib.sha256(token.encode()).hexdigest()
 
@@ -125,6 +133,8 @@ class Hub:
         self.late_ticks = 0
         self.episodes_finished = 0
         self.tick_seconds: deque[float] = deque(maxlen=10_000)
+        self.late_seconds: deque[float] = deque(maxlen=10_000)
+        """How late each group's tick started after its deadline (the loop was busy: reads, GC, the GIL)."""
         self._task: asyncio.Task[None] | None = None
 
     # --- lifecycle -------------------------------------------------------------------------------
@@ -166,11 +176,11 @@ class Hub:
 
     def tick_ms(self) -> dict[str, float | None]:
         """The ticker's own work per tick (ms) over the last 10,000 ticks."""
-        values = sorted(self.tick_seconds)
-        if not values:
-            return {"p50": None, "p99": None, "max": None}
-        pick = lambda q: round(values[min(len(values) - 1, int(q * len(values)))] * 1000, 3)  # noqa: E731
-        return {"p50": pick(0.5), "p99": pick(0.99), "max": round(values[-1] * 1000, 3)}
+        return _quantiles_ms(self.tick_seconds)
+
+    def late_ms(self) -> dict[str, float | None]:
+        """How late the groups' ticks started (ms) over the last 10,000."""
+        return _quantiles_ms(self.late_seconds)
 
     def remember(self, info: SessionInfo) -> None:
         self._tokens[info.token_hash] = info
@@ -213,13 +223,15 @@ class Hub:
             delay = deadline - loop.time()
             # Always yield, even when late: the sockets' reads (the players' flaps) run between the groups.
             await asyncio.sleep(max(delay, 0.0))
+            self.late_seconds.append(max(0.0, loop.time() - deadline))
             if delay < -5 * period:  # far behind (the machine stalled): skip ticks rather than burst
                 self.late_ticks += int(-delay / period)
                 deadline = loop.time()
             start = time.perf_counter()
             try:
                 await self._tick_all(groups[turn])
-                self.writer.hand_over()  # what this group and the sockets' messages since the last one produced
+                if turn == len(groups) - 1:  # once a tick: fewer, bigger transactions, and fewer GIL hand-offs
+                    self.writer.hand_over()
                 await self._flush_acks()
                 now = loop.time()
                 if now - last_housekeeping > 1.0:
@@ -236,9 +248,11 @@ class Hub:
                 self.ticks += 1
 
     async def _tick_all(self, games: dict[str, LiveGame]) -> None:
-        # The hot loop: one tick of every game of a group. The window costs a clock increment and a look at the oldest
-        # pending episode; a finished episode (every 80 ticks) and a finality go the slow way.
-        out: list[tuple[Connection, str | bytes]] = []
+        # The hot loop: one tick of every game of a group, each game's frames handed to its socket at once. The
+        # window costs a clock increment and a look at the oldest pending episode; a finished episode (every 80
+        # ticks) and a finality go the slow way.
+        later: list[tuple[Connection, str]] = []
+        """Frames for sockets without direct frames (another ASGI server), sent in order after the loop."""
         state_payload = protocol.state_payload
         window = WINDOW
         for lg in list(games.values()):
@@ -250,6 +264,7 @@ class Hub:
             pending = lg.pending
             final = None
             crash_final = False
+            frame = None
             if g.over:  # crashed, not final yet: only the clock runs (a late flap may still undo the crash)
                 if pending[0].t[-1] + window <= now:
                     final, crash_final = self._finalize(lg)
@@ -271,18 +286,27 @@ class Hub:
                 if pending and pending[0].t[-1] + window <= now:
                     final, crash_final = self._finalize(lg)
                 ep = None if final is None else (final.index, final.success)
-                text = state_payload(g.t, g.x, g.y, g.v, g.tube, g.tube_middle, flap, ep, tube, g.over, lg.last_stamp)
-                out.append((lg.conn, text))
+                frame = state_payload(g.t, g.x, g.y, g.v, g.tube, g.tube_middle, flap, ep, tube, g.over, lg.last_stamp)
+            end = None
             if crash_final:
-                out.append((lg.conn, self.over(lg, OverReason.CRASHED)))
+                end = self.over(lg, OverReason.CRASHED)
             elif now >= lg.stop_at:  # the tick limit, or a stamped end
-                out.append((lg.conn, self.end_game(lg, lg.stop_reason)))
-        for conn, frame in out:
+                end = self.end_game(lg, lg.stop_reason)
+            conn = lg.conn
             direct = conn.direct
             if direct is None:
-                await conn.send(frame if isinstance(frame, str) else frame.decode())
-            elif not conn.closed and not direct(frame if isinstance(frame, bytes) else frame.encode()):
-                conn.closed = True
+                if frame is not None:
+                    later.append((conn, frame.decode()))
+                if end is not None:
+                    later.append((conn, end))
+            elif not conn.closed:
+                ok = frame is None or direct(frame)
+                if ok and end is not None:
+                    ok = direct(end.encode())
+                if not ok:
+                    conn.closed = True  # closing, or dropped for not reading: the reading task cleans up
+        for conn, text in later:
+            await conn.send(text)
 
     def _finalize(self, lg: LiveGame) -> tuple[Episode | None, bool]:
         """Stores the episodes that became final on this tick; the last of them, and whether it was the crash

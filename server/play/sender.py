@@ -25,6 +25,7 @@ import atexit
 import contextlib
 import ctypes
 import logging
+import operator
 import os
 import socket
 import threading
@@ -48,10 +49,26 @@ _FLAGS = socket.MSG_NOSIGNAL | socket.MSG_DONTWAIT
 @numba.njit(nogil=True)
 def _send_all(fds: np.ndarray, data: np.ndarray, offsets: np.ndarray, sent: np.ndarray, flags: int) -> None:
     """``send`` of ``data[offsets[i]:offsets[i + 1]]`` to ``fds[i]`` for every ``i``; the bytes taken in ``sent``
-    (-1: an error). Runs without the GIL."""
+    (-1: an error). After a short write to a socket, its later writes of the batch are not tried (``sent`` 0):
+    the caller passes them on, in order, after the rest of the short one. Runs without the GIL."""
     base = data.ctypes.data
+    short = np.empty(fds.size, np.int32)
+    n_short = 0
     for i in range(fds.size):
-        sent[i] = _send(fds[i], base + offsets[i], offsets[i + 1] - offsets[i], flags)
+        fd = fds[i]
+        skip = False
+        for j in range(n_short):
+            if short[j] == fd:
+                skip = True
+                break
+        if skip:
+            sent[i] = 0
+            continue
+        length = offsets[i + 1] - offsets[i]
+        sent[i] = _send(fd, base + offsets[i], length, flags)
+        if sent[i] != length:
+            short[n_short] = fd
+            n_short += 1
 
 
 _CLOSE = object()
@@ -95,8 +112,8 @@ class Sender:
     # --- the event loop's side ---------------------------------------------------------------------------
 
     def write(self, ch: Channel, data: bytes | object) -> None:
-        """Queues ``data`` (or :data:`_CLOSE`) for ``ch``; handed to the thread at the end of this turn of the loop (or at the next
-        :meth:`flush`)."""
+        """Queues ``data`` (or :data:`_CLOSE`) for ``ch``; handed to the thread at the end of this turn of the
+        loop (or at the next :meth:`flush`)."""
         self._pending.append((ch, data))
         if not self._scheduled:
             self._scheduled = True
@@ -160,14 +177,15 @@ class Sender:
     def _send(self, batch: list[tuple[Channel, bytes]]) -> None:
         if not batch:
             return
-        fds = np.fromiter((ch.fd for ch, _ in batch), np.int32, len(batch))
-        offsets = np.zeros(len(batch) + 1, np.int64)
-        np.cumsum([len(d) for _, d in batch], out=offsets[1:])
-        sent = np.empty(len(batch), np.int64)
-        buf = b"".join(d for _, d in batch)
-        _send_all(fds, np.frombuffer(buf, np.uint8), offsets, sent, _FLAGS)
-        short = np.flatnonzero(sent != np.diff(offsets))
-        for i in short:
+        n = len(batch)
+        channels, datas = zip(*batch, strict=True)
+        lengths = np.fromiter(map(len, datas), np.int64, n)
+        offsets = np.zeros(n + 1, np.int64)
+        np.cumsum(lengths, out=offsets[1:])
+        sent = np.empty(n, np.int64)
+        fds = np.fromiter(map(_fd, channels), np.int32, n)
+        _send_all(fds, np.frombuffer(b"".join(datas), np.uint8), offsets, sent, _FLAGS)
+        for i in np.flatnonzero(sent != lengths):
             ch, data = batch[i]
             self.short_writes += 1
             taken = max(int(sent[i]), 0)
@@ -182,6 +200,9 @@ class Sender:
             with contextlib.suppress(OSError):
                 os.close(fd)
         ch.loop.call_soon_threadsafe(_loop_close, ch)
+
+
+_fd = operator.attrgetter("fd")
 
 
 def _loop_write(ch: Channel, data: bytes) -> None:
@@ -214,22 +235,27 @@ class ChannelTransport:
         self._transport = transport
         self.channel = Channel(transport, loop)
         self._sender = sender()
-        self._closing = False
+        self.closing = False
+        """Closed or aborted by the protocol: nothing more is written."""
 
     def write(self, data: bytes | bytearray | memoryview) -> None:
-        if not self._closing and data:
+        if not self.closing and data:
             self._sender.write(self.channel, bytes(data))  # bytes() of bytes is the same object: no copy
 
+    def push(self, data: bytes) -> None:
+        """:meth:`write` for a caller that checked :attr:`closing` itself."""
+        self._sender.write(self.channel, data)
+
     def close(self) -> None:
-        if not self._closing:
-            self._closing = True
+        if not self.closing:
+            self.closing = True
             self._sender.close(self.channel)
 
     def is_closing(self) -> bool:
-        return self._closing or self._transport.is_closing()
+        return self.closing or self._transport.is_closing()
 
     def abort(self) -> None:
-        self._closing = True
+        self.closing = True
         self._transport.abort()
         self._sender.close(self.channel)  # the thread lets go of its descriptor
 

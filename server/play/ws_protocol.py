@@ -71,7 +71,9 @@ class PlayWebSocketProtocol(WebSocketsSansIOProtocol):
             with contextlib.suppress(OSError):
                 sock.setsockopt(socket.SOL_SOCKET, socket.SO_SNDBUF, SEND_BUFFER)
         if self.threaded_writes and transport.get_extra_info("sslcontext") is None:
-            self.transport = ChannelTransport(transport, self.loop)  # type: ignore[assignment]
+            self._channel = ChannelTransport(transport, self.loop)
+            self.transport = self._channel  # type: ignore[assignment]
+            self.write_text = self._write_text_to_channel  # type: ignore[method-assign]
 
     def connection_lost(self, exc: Exception | None) -> None:
         super().connection_lost(exc)
@@ -92,6 +94,15 @@ class PlayWebSocketProtocol(WebSocketsSansIOProtocol):
             return False
         n = len(payload)
         transport.write(bytes((_TEXT_FIN, n)) + payload if n < 126 else text_frame(payload))
+        return True
+
+    def _write_text_to_channel(self, payload: bytes) -> bool:
+        """:meth:`write_text` when the sender thread writes (the ticker calls it for every game on every tick)."""
+        channel = self._channel
+        if self.close_sent or self.disconnected or channel.closing or not self.writable.is_set():
+            return False
+        n = len(payload)
+        channel.push(bytes((_TEXT_FIN, n)) + payload if n < 126 else text_frame(payload))
         return True
 
     def pause_writing(self) -> None:

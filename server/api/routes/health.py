@@ -38,6 +38,7 @@ class HealthOut(BaseModel):
     writes_pending: int
     writes_failed: int
     tick_ms: TickMs
+    tick_late_ms: TickMs = Field(description="how late each group of games started its tick (the loop was busy)")
     frames_via: Literal["sender_thread", "event_loop", "asgi", "none"] = Field(
         description="how the last play socket's frames are written (server/play/ws_protocol.py); none: no socket yet"
     )
@@ -81,6 +82,7 @@ def health(db: DbDep, hub: HubDep, settings: SettingsDep) -> dict[str, Any]:
         "writes_pending": hub.writer.pending(),
         "writes_failed": hub.writer.stats.failures,
         "tick_ms": hub.tick_ms(),
+        "tick_late_ms": hub.late_ms(),
         "frames_via": hub.frames_via,
         "slow_sockets_dropped": PlayWebSocketProtocol.slow_dropped,
         **_process(settings),

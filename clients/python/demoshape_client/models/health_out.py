@@ -38,6 +38,8 @@ class HealthOut:
             writes_pending (int):
             writes_failed (int):
             tick_ms (TickMs): The ticker's own work per tick (ms) over the last 10,000 ticks; null before the first tick.
+            tick_late_ms (TickMs): The ticker's own work per tick (ms) over the last 10,000 ticks; null before the first
+                tick.
             frames_via (HealthOutFramesVia): how the last play socket's frames are written (server/play/ws_protocol.py);
                 none: no socket yet
             slow_sockets_dropped (int): play sockets dropped because their client stopped reading
@@ -57,6 +59,7 @@ class HealthOut:
     writes_pending: int
     writes_failed: int
     tick_ms: TickMs
+    tick_late_ms: TickMs
     frames_via: HealthOutFramesVia
     slow_sockets_dropped: int
     instance: str
@@ -92,6 +95,8 @@ class HealthOut:
 
         tick_ms = self.tick_ms.to_dict()
 
+        tick_late_ms = self.tick_late_ms.to_dict()
+
         frames_via = self.frames_via.value
 
         slow_sockets_dropped = self.slow_sockets_dropped
@@ -117,6 +122,7 @@ class HealthOut:
             "writes_pending": writes_pending,
             "writes_failed": writes_failed,
             "tick_ms": tick_ms,
+            "tick_late_ms": tick_late_ms,
             "frames_via": frames_via,
             "slow_sockets_dropped": slow_sockets_dropped,
             "instance": instance,
@@ -159,6 +165,11 @@ class HealthOut:
 
 
 
+        tick_late_ms = TickMs.from_dict(d.pop("tick_late_ms"))
+
+
+
+
         frames_via = HealthOutFramesVia(d.pop("frames_via"))
 
 
@@ -184,6 +195,7 @@ class HealthOut:
             writes_pending=writes_pending,
             writes_failed=writes_failed,
             tick_ms=tick_ms,
+            tick_late_ms=tick_late_ms,
             frames_via=frames_via,
             slow_sockets_dropped=slow_sockets_dropped,
             instance=instance,
