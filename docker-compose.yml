@@ -35,12 +35,12 @@ x-app: &app
 x-replica: &replica
   <<: *app
   profiles: ["scale"]
-  depends_on:  # after app is healthy: processes migrating an empty database at once collide (alembic_version)
+  depends_on:  # after app is healthy (migrations run under a lock, but one process migrates while two wait)
     db:
       condition: service_healthy
     app:
       condition: service_healthy
-  environment:
+  environment: &replica-env
     <<: *app-env
     DEMOSHAPE_EMBEDDED_WORKER: "false"  # one job worker in all: app's
 
@@ -63,11 +63,24 @@ services:
 
   app:
     <<: *app
+    environment:
+      <<: *app-env
+      DEMOSHAPE_INSTANCE: app  # each process's name in /api/health and on the games it plays (a stable one:
+      # a recreated container keeps it, so its own games left playing are marked at once, not after 30 s)
     ports:
       - "127.0.0.1:${DEMOSHAPE_PORT:-8000}:8000"
 
-  app1: *replica
-  app2: *replica
+  app1:
+    <<: *replica
+    environment:
+      <<: *replica-env
+      DEMOSHAPE_INSTANCE: app1
+
+  app2:
+    <<: *replica
+    environment:
+      <<: *replica-env
+      DEMOSHAPE_INSTANCE: app2
 
   proxy:
     image: ${HAPROXY_IMAGE:-haproxy:2.6}
