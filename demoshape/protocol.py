@@ -105,6 +105,8 @@ CLOSE_GOING_AWAY = 1001
 CLOSE_PROTOCOL_ERROR = 1002
 CLOSE_NOT_UTF8 = 1007
 CLOSE_MESSAGE_TOO_BIG = 1009
+CLOSE_DROPPED = 1006
+"""Never sent (1006 means "no close frame"): what a client that stopped reading sees when the server drops it."""
 CLOSE_TRY_AGAIN = 1013
 CLOSE_UNAUTHORIZED = 4401
 CLOSE_FORBIDDEN = 4403
