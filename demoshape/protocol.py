@@ -242,21 +242,9 @@ def state_payload(
     return orjson.dumps(msg)
 
 
-def state_frame(
-    t: int,
-    x: float,
-    y: float,
-    v: float,
-    k: int,
-    m: float,
-    f: bool,
-    ep: tuple[int, bool] | None = None,
-    tube: tuple[int, float, float] | None = None,
-    over: bool = False,
-    a: int = -1,
-) -> str:
-    """:func:`state_payload` as text."""
-    return state_payload(t, x, y, v, k, m, f, ep, tube, over, a).decode()
+def state_frame(*args: Any, **kwargs: Any) -> str:
+    """:func:`state_payload` (same arguments) as text."""
+    return state_payload(*args, **kwargs).decode()
 
 
 def stored_frame(game_id: str, episode_id: str, index: int, success: bool, complete: bool, length: int) -> str:

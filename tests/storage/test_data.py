@@ -2,27 +2,16 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import numpy as np
-import pytest
 from sqlalchemy.orm import Session, sessionmaker
 
 from demoshape.core.demonstrator import play
 from demoshape.core.demos_format import from_game
 from demoshape.core.flappy import TRAJECTORY_FIELDS, Physics
 from demoshape.storage import data
-from demoshape.storage.db import get_row, key_length, make_engine, make_sessionmaker, upgrade
+from demoshape.storage.db import get_row, key_length
 from demoshape.storage.models import EndReason, GameRecord, GameStatus
 from demoshape.tools.verify import verify_database
-
-
-@pytest.fixture
-def sessions(database_url: str) -> Iterator[sessionmaker[Session]]:
-    engine = make_engine(database_url)
-    upgrade(engine)
-    yield make_sessionmaker(engine)
-    engine.dispose()
 
 
 def _record_game(sessions: sessionmaker[Session], game_id: str, seed: int, source: str = "bot") -> int:

@@ -4,16 +4,13 @@ backends, with the clock handed in: no test waits for time to pass."""
 from __future__ import annotations
 
 import uuid
-from collections.abc import Iterator
 from datetime import datetime, timedelta
 
-import pytest
 from sqlalchemy import select
 from sqlalchemy.orm import Session, sessionmaker
 
 from demoshape.core.flappy import Physics
 from demoshape.storage import data, instances
-from demoshape.storage.db import make_engine, make_sessionmaker, upgrade
 from demoshape.storage.models import GameRecord, GameStatus, ServerInstance, utcnow
 
 STALE = 30.0
@@ -22,14 +19,6 @@ T0 = utcnow()
 
 def at(seconds: float) -> datetime:
     return T0 + timedelta(seconds=seconds)
-
-
-@pytest.fixture
-def sessions(database_url: str) -> Iterator[sessionmaker[Session]]:
-    engine = make_engine(database_url)
-    upgrade(engine)
-    yield make_sessionmaker(engine)
-    engine.dispose()
 
 
 def new_game(sessions: sessionmaker[Session], instance: str | None, status: str = GameStatus.PLAYING) -> str:

@@ -3,7 +3,6 @@ per idle stretch, however often it is looked at), screen-out by strikes or by ti
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from datetime import timedelta
 
 import pytest
@@ -11,17 +10,7 @@ from sqlalchemy.orm import Session, sessionmaker
 
 from demoshape.core.demonstrator import play
 from demoshape.storage import data, studies
-from demoshape.storage.db import make_engine, make_sessionmaker, upgrade
 from demoshape.storage.models import Participant, ParticipantStatus, Player, Study
-
-
-@pytest.fixture
-def sessions(database_url: str) -> Iterator[sessionmaker[Session]]:
-    engine = make_engine(database_url)
-    upgrade(engine)
-    yield make_sessionmaker(engine)
-    engine.dispose()
-
 
 STUDY = {
     "slug": "rules",
