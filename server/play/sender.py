@@ -122,11 +122,6 @@ class Sender:
     def close(self, ch: Channel) -> None:
         self.write(ch, _CLOSE)
 
-    def extend(self, items: list[tuple[Channel, bytes]]) -> None:
-        """Queues a batch (the ticker's frames of one group) and hands everything over now."""
-        self._pending.extend(items)
-        self.flush()
-
     def flush(self) -> None:
         self._scheduled = False
         if not self._pending:
