@@ -1,9 +1,10 @@
 """The single database writer: a thread that drains a queue and commits writes in batches.
 
-The ticker never touches the database. It hands each write (a new game, a finished episode) to
-:meth:`Writer.submit`, which only appends to a queue; the thread groups whatever is waiting into one
-transaction of a few executemany statements (:func:`storage.data.write_batch`) and commits it, so an
-episode is committed within milliseconds of its end. After the commit the acknowledgements go back to the
+The ticker never touches the database. It holds each write (a new game, a finished episode) with
+:meth:`Writer.hold`, which only appends to a list, and hands the list to the thread once per tick
+(:meth:`Writer.hand_over`); the thread groups whatever is waiting into one transaction of a few executemany
+statements (:func:`storage.data.write_batch`) and commits it, so an episode is committed within a tick or two
+of its end. After the commit the acknowledgements go back to the
 event loop (``on_stored``), which tells the players.
 
 When the database is gone (PostgreSQL restarting, a lost connection) a batch is retried for about 1.5 s, then
@@ -85,7 +86,7 @@ class Writer:
         """Items held by the event loop's thread until :meth:`hand_over`."""
         self._thread = threading.Thread(target=self._run, name="demoshape-writer", daemon=True)
         self.stats = WriterStats()
-        # Two counters, each written by one thread only (no lock: a lock taken on every submit made the ticker
+        # Two counters, each written by one thread only (no lock: a lock taken on every write made the ticker
         # wait for the writer thread's GIL turn whenever the two met on it).
         self._submitted = 0
         self._written = 0
@@ -93,15 +94,10 @@ class Writer:
     def start(self) -> None:
         self._thread.start()
 
-    def submit(self, record: Record, ack: Any = None) -> None:
-        """Queues a write; ``ack`` is handed to ``on_stored`` once it is committed."""
-        self._submitted += 1
-        self._queue.put([_Item(record, ack)])
-
     def hold(self, record: Record, ack: Any = None) -> None:
-        """:meth:`submit` without waking the thread: the item waits for the next :meth:`hand_over`. The ticker
-        holds what a group of games produced and hands it over once per group (waking the thread for each item
-        made the ticker wait for the GIL each time)."""
+        """Queues a write without waking the thread; ``ack`` is handed to ``on_stored`` once it is committed.
+        The item waits for the next :meth:`hand_over`: the ticker hands over once per tick (waking the thread for
+        each item made the ticker wait for the GIL each time)."""
         self._submitted += 1
         self._held.append(_Item(record, ack))
 

@@ -32,7 +32,6 @@ from demoshape.core.flappy import Episode, Game, Physics
 from demoshape.protocol import OverReason
 from demoshape.server.instances import instance_name
 from demoshape.server.play.live import WINDOW, LiveGame
-from demoshape.server.play.sender import ChannelTransport
 from demoshape.server.play.ws_protocol import DIRECT_FRAMES
 from demoshape.server.settings import Settings
 from demoshape.server.writer import Writer
@@ -72,7 +71,7 @@ class SessionInfo:
 class Connection:
     """One open play socket of one session."""
 
-    __slots__ = ("_asgi_send", "allowance", "closed", "direct", "game", "last", "session", "ws")
+    __slots__ = ("_asgi_send", "allowance", "closed", "direct", "frames_via", "game", "last", "session", "ws")
 
     def __init__(self, ws: WebSocket, session: SessionInfo, rate: float) -> None:
         self.ws = ws
@@ -82,18 +81,13 @@ class Connection:
         frames = ws.scope.get("extensions", {}).get(DIRECT_FRAMES)
         self.direct: Callable[[bytes], bool] | None = None if frames is None else frames.write_text
         """Writes one text frame straight to the transport (:mod:`.ws_protocol`); None: frames go through ASGI."""
+        self.frames_via: str = "asgi" if frames is None else frames.frames_via
+        """``sender_thread``, ``event_loop`` (direct frames) or ``asgi``."""
         self.session = session
         self.game: LiveGame | None = None
         self.allowance = rate
         self.last = time.monotonic()
         self.closed = False
-
-    def frames_via(self) -> str:
-        """``sender_thread``, ``event_loop`` (direct frames) or ``asgi``."""
-        if self.direct is None:
-            return "asgi"
-        threaded = isinstance(getattr(getattr(self.direct, "__self__", None), "transport", None), ChannelTransport)
-        return "sender_thread" if threaded else "event_loop"
 
     async def send(self, text: str) -> None:
         if self.closed:
@@ -117,6 +111,8 @@ class Hub:
         self.physics = Physics(tick_rate=settings.tick_rate)
         self.beacons = source_agent_space(self.physics).to_list()
         """The source task's agent space, for the page's overlay (the analyses use the same beacons)."""
+        self.instance = instance_name(settings)
+        """This process's name on the games it plays (:mod:`demoshape.server.instances`)."""
         self.games: dict[str, LiveGame] = {}
         self.groups: list[dict[str, LiveGame]] = [{} for _ in range(settings.tick_groups)]
         """The live games in the groups the ticker takes in turn (:meth:`run`); each game is in one."""
@@ -251,8 +247,7 @@ class Hub:
         # The hot loop: one tick of every game of a group, each game's frames handed to its socket at once. The
         # window costs a clock increment and a look at the oldest pending episode; a finished episode (every 80
         # ticks) and a finality go the slow way.
-        later: list[tuple[Connection, str]] = []
-        """Frames for sockets without direct frames (another ASGI server), sent in order after the loop."""
+        later: list[tuple[Connection, str]] = []  # for sockets without direct frames (another ASGI server)
         state_payload = protocol.state_payload
         window = WINDOW
         for lg in list(games.values()):
@@ -377,7 +372,7 @@ class Hub:
                 source=info.source,
                 seed=seed,
                 physics=self.physics.to_dict(),
-                server_instance=instance_name(self.settings),
+                server_instance=self.instance,
             )
         )
         self.games[game_id] = lg

@@ -227,7 +227,6 @@ class ChannelTransport:
     (in order with the ticker's frames); everything else is the real transport's."""
 
     def __init__(self, transport: asyncio.Transport, loop: asyncio.AbstractEventLoop) -> None:
-        self._transport = transport
         self.channel = Channel(transport, loop)
         self._sender = sender()
         self.closing = False
@@ -247,12 +246,11 @@ class ChannelTransport:
             self._sender.close(self.channel)
 
     def is_closing(self) -> bool:
-        return self.closing or self._transport.is_closing()
+        return self.closing or self.channel.transport.is_closing()
 
     def abort(self) -> None:
-        self.closing = True
-        self._transport.abort()
-        self._sender.close(self.channel)  # the thread lets go of its descriptor
+        self.channel.transport.abort()
+        self.close()  # the thread lets go of its descriptor
 
     def __getattr__(self, name: str) -> Callable[..., Any]:
-        return getattr(self._transport, name)
+        return getattr(self.channel.transport, name)

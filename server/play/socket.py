@@ -82,7 +82,7 @@ async def serve_socket(hub: Hub, ws: WebSocket) -> None:
     rate = settings.max_messages_per_second
     conn = Connection(ws, info, rate)
     hub.connections.add(conn)
-    hub.frames_via = conn.frames_via()
+    hub.frames_via = conn.frames_via
     await conn.send(
         protocol.hello_frame(
             info.id,

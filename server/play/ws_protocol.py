@@ -64,6 +64,9 @@ class PlayWebSocketProtocol(WebSocketsSansIOProtocol):
     threaded_writes = True
     """Write through the process's sender thread (:mod:`.sender`); False: on the event loop's thread."""
 
+    frames_via = "event_loop"
+    """How this socket's frames are written (``sender_thread`` once :meth:`connection_made` made a channel)."""
+
     def connection_made(self, transport: Any) -> None:
         super().connection_made(transport)
         sock = transport.get_extra_info("socket")
@@ -74,6 +77,7 @@ class PlayWebSocketProtocol(WebSocketsSansIOProtocol):
             self._channel = ChannelTransport(transport, self.loop)
             self.transport = self._channel  # type: ignore[assignment]
             self.write_text = self._write_text_to_channel  # type: ignore[method-assign]
+            self.frames_via = "sender_thread"
 
     def connection_lost(self, exc: Exception | None) -> None:
         super().connection_lost(exc)
@@ -89,11 +93,9 @@ class PlayWebSocketProtocol(WebSocketsSansIOProtocol):
         """Writes ``payload`` as one text frame now; False when the socket is closing or was dropped."""
         if self.close_sent or self.disconnected or not self.writable.is_set():
             return False
-        transport = self.transport
-        if transport.is_closing():
+        if self.transport.is_closing():
             return False
-        n = len(payload)
-        transport.write(bytes((_TEXT_FIN, n)) + payload if n < 126 else text_frame(payload))
+        self.transport.write(text_frame(payload))
         return True
 
     def _write_text_to_channel(self, payload: bytes) -> bool:

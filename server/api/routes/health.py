@@ -11,6 +11,7 @@ from pydantic import BaseModel, Field
 
 from demoshape.server.api.deps import DbDep, HubDep, SettingsDep
 from demoshape.server.errors import ApiError
+from demoshape.server.instances import instance_name
 from demoshape.server.play.ws_protocol import PlayWebSocketProtocol
 from demoshape.storage import data
 from demoshape.storage.db import ping
@@ -92,7 +93,7 @@ def health(db: DbDep, hub: HubDep, settings: SettingsDep) -> dict[str, Any]:
 def _process(settings: SettingsDep) -> dict[str, Any]:
     """Which process answered: behind a proxy, several serve the same database."""
     host = socket.gethostname()
-    return {"instance": settings.instance or host, "pid": os.getpid(), "host": host}
+    return {"instance": instance_name(settings), "pid": os.getpid(), "host": host}
 
 
 @router.get("/stats", response_model=StatsOut)
