@@ -118,7 +118,9 @@ def test_browsing_with_a_filter_and_next_previous(page: Page, dash_server: LiveS
     page.select_option("#pick-player", PLAYER)
     page.select_option("#pick-success", "false")
     expect(page.locator("#browse-where")).to_contain_text("1 of 3 matching episodes")
-    page.wait_for_function(f"player.episodeId && !player.episodeId.startsWith({games[1]!r})")
+    # the filter moves the player to the first match: the failure committed first, of whichever game crashed first
+    page.wait_for_function(f"player.episodeId && player.episodeId !== {games[1] + ':0'!r}")
+    expect(page.locator("#readout-episode")).to_contain_text("failed")
     first = page.evaluate("player.episodeId")
     page.click("#next-episode")
     expect(page.locator("#browse-where")).to_contain_text("2 of 3")
